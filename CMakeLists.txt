@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(millsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MILLSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MILLSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MILLSIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+# Everything lands next to the CLI: build/bin/millsim, build/lib/millsim/plugins/*.so
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(MILLSIM_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/millsim/plugins)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(tomlplusplus 3.3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(millsim_warnings INTERFACE)
+target_compile_options(millsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wconversion -Wno-sign-conversion
+                       $<$<BOOL:${MILLSIM_WARNINGS_AS_ERRORS}>:-Werror>)
+
+include(cmake/MillsimPlugin.cmake)
+
+add_subdirectory(framework)
+add_subdirectory(plugins)
+add_subdirectory(geometries)
+
+if(MILLSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MILLSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

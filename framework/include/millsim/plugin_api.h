@@ -1,0 +1,173 @@
+/* millsim plugin ABI, version 1.
+ *
+ * A plugin is a shared library that exports one C function,
+ *     const millsim_plugin_manifest* millsim_get_manifest(void);
+ * returning a manifest that lives as long as the library is loaded. The host checks the
+ * ABI version and the struct sizes in the manifest before it touches anything else, so a
+ * plugin built against another version of this header is refused with a message instead
+ * of crashing. Only plain C data crosses the boundary (pointers, counts, doubles).
+ *
+ * Versioning: a change of MILLSIM_ABI_MAJOR breaks plugins; a minor version only appends
+ * members at the end of structs (whose sizes the host checks) and never changes meaning.
+ *
+ * Units are SI everywhere. Conventions for a contact between body i and body j (j may be
+ * the liner): n is the unit normal pointing from j to i, t = z x n its tangent in the
+ * plane, the force on i is F_n n + F_t t and j receives the opposite.
+ *
+ * Most authors do not write against this header directly: millsim/sdk.hpp turns a small
+ * struct with an inline force() into a complete plugin.
+ */
+#ifndef MILLSIM_PLUGIN_API_H
+#define MILLSIM_PLUGIN_API_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define MILLSIM_ABI_MAJOR 1
+#define MILLSIM_ABI_MINOR 0
+#define MILLSIM_MANIFEST_SYMBOL "millsim_get_manifest"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum millsim_plugin_kind {
+  MILLSIM_KIND_CONTACT_LAW = 1,
+  MILLSIM_KIND_GEOMETRY = 2
+} millsim_plugin_kind;
+
+typedef enum millsim_param_flags {
+  MILLSIM_PARAM_REQUIRED = 1,      /* no default: the scene must give a value */
+  MILLSIM_PARAM_MIN_EXCLUSIVE = 2, /* value > min_value instead of >= */
+  MILLSIM_PARAM_MAX_EXCLUSIVE = 4, /* value < max_value instead of <= */
+  MILLSIM_PARAM_INTEGER = 8        /* value must be a whole number */
+} millsim_param_flags;
+
+/* One scene key a plugin reads, e.g. `normal_stiffness` under [contact]. */
+typedef struct millsim_param_spec {
+  const char* name;     /* TOML key */
+  const char* unit;     /* SI unit, "1" when dimensionless */
+  const char* doc;      /* one line */
+  double default_value; /* ignored when MILLSIM_PARAM_REQUIRED */
+  double min_value;     /* bounds, -HUGE_VAL / HUGE_VAL when open */
+  double max_value;
+  uint32_t flags; /* millsim_param_flags */
+} millsim_param_spec;
+
+/* One double of per-contact memory, zero when a contact is born. */
+typedef struct millsim_history_spec {
+  const char* name;
+  const char* unit;
+  int32_t parity; /* +1: unchanged when i and j swap, -1: changes sign */
+} millsim_history_spec;
+
+/* A batch of contacts of one law and one material pair, structure of arrays. Every input
+ * and output array holds `count` entries. The law must write every output entry. */
+typedef struct millsim_contact_batch {
+  size_t count;
+  double dt; /* time step [s] */
+
+  const double* overlap;      /* delta_n > 0 [m] */
+  const double* overlap_rate; /* d(delta_n)/dt, > 0 while approaching [m/s] */
+  const double*
+      tangential_velocity;     /* velocity of i's contact point relative to j's, along t [m/s] */
+  const double* relative_spin; /* omega_i - omega_j (liner: omega_i - omega_mill) [rad/s] */
+  const double* r_eff;         /* r_i r_j / (r_i + r_j); liner: r_i [m] */
+  const double* m_eff;         /* m_i m_j / (m_i + m_j); liner: m_i [kg] */
+  double* history;             /* count rows of history_stride doubles, in/out */
+  size_t history_stride;
+
+  double* force_normal;            /* F_n on i, > 0 repulsive [N] */
+  double* force_tangential;        /* F_t on i along t [N] */
+  double* torque_rolling;          /* extra torque on i about z, j gets the opposite [N m] */
+  double* work_normal_damping;     /* energy dissipated in this step, >= 0 [J] */
+  double* work_tangential_damping; /* [J] */
+  double* work_friction_slip;      /* [J] */
+} millsim_contact_batch;
+
+typedef struct millsim_contact_law_api {
+  size_t n_params;
+  const millsim_param_spec* params;
+  size_t n_history;
+  const millsim_history_spec* history;
+  size_t prepared_size; /* doubles of derived constants per material pair */
+
+  /* Derives the constants of one material pair from its parameter values (in `params`
+   * order, validated against the specs by the host). Returns 0, or non-zero after writing
+   * a message to `error`. Called once per pair at start-up. */
+  int (*prepare)(const double* values, double* prepared, char* error, size_t error_size);
+
+  /* Computes forces and dissipated work for a whole batch. Must not throw. */
+  void (*evaluate)(const double* prepared, millsim_contact_batch* batch);
+
+  /* For a head-on impact at `impact_velocity` [m/s]: the contact duration [s] and the
+   * largest stable explicit time step [s]. m_eff_tangential [kg] is the effective mass of
+   * the tangential (sliding and rolling) mode, which rotation makes lighter. */
+  void (*time_scales)(const double* prepared, double m_eff, double m_eff_tangential, double r_eff,
+                      double impact_velocity, double* contact_time, double* critical_time_step);
+} millsim_contact_law_api;
+
+typedef enum millsim_primitive_type {
+  MILLSIM_SEGMENT = 1, /* straight line from (x0,y0) to (x1,y1) */
+  MILLSIM_ARC = 2,     /* arc about (cx,cy), counter-clockwise from (x0,y0) to (x1,y1):
+                          concave seen from the charge, like the shell */
+  MILLSIM_ARC_CW = 3   /* arc about (cx,cy), clockwise from (x0,y0) to (x1,y1): convex seen
+                          from the charge, like a semicircular lifter */
+} millsim_primitive_type;
+
+typedef enum millsim_surface {
+  MILLSIM_SURFACE_SHELL = 1, /* the mill shell between lifters */
+  MILLSIM_SURFACE_LIFTER = 2
+} millsim_surface;
+
+/* One piece of the liner's cross-section in the mill frame (mill axis at the origin). */
+typedef struct millsim_primitive {
+  int32_t type;    /* millsim_primitive_type */
+  int32_t surface; /* millsim_surface */
+  double x0, y0;   /* start point [m] */
+  double x1, y1;   /* end point [m] */
+  double cx, cy;   /* arc centre [m]; unused for segments */
+} millsim_primitive;
+
+typedef struct millsim_geometry_api {
+  size_t n_params;
+  const millsim_param_spec* params;
+
+  /* Writes the liner outline for a shell of radius `shell_radius` [m]: one closed chain of
+   * primitives, each starting where the previous one ends, going counter-clockwise round
+   * the axis, with the charge on the axis side. Writes at most `capacity` primitives and
+   * returns how many the outline has (call with capacity 0 to size the buffer), or a
+   * negative number after writing a message to `error`. */
+  int64_t (*build)(const double* values, double shell_radius, millsim_primitive* out,
+                   size_t capacity, char* error, size_t error_size);
+} millsim_geometry_api;
+
+typedef struct millsim_plugin_manifest {
+  uint32_t abi_major; /* MILLSIM_ABI_MAJOR the plugin was built with */
+  uint32_t abi_minor;
+  /* sizeof of each ABI struct as the plugin saw it */
+  uint32_t manifest_size;
+  uint32_t param_spec_size;
+  uint32_t history_spec_size;
+  uint32_t contact_batch_size;
+  uint32_t contact_law_api_size;
+  uint32_t primitive_size;
+  uint32_t geometry_api_size;
+  const char* toolchain; /* compiler that built the plugin, for messages */
+
+  int32_t kind;          /* millsim_plugin_kind */
+  const char* name;      /* equals the library's file stem and the scene's value */
+  const char* version;   /* of the plugin itself */
+  const char* summary;   /* one line */
+  const char* reference; /* where its equations come from */
+  const millsim_contact_law_api* contact_law; /* when kind is MILLSIM_KIND_CONTACT_LAW */
+  const millsim_geometry_api* geometry;       /* when kind is MILLSIM_KIND_GEOMETRY */
+} millsim_plugin_manifest;
+
+typedef const millsim_plugin_manifest* (*millsim_manifest_fn)(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,32 @@
+#include "cli/commands.hpp"
+#include "cli/scene_loading.hpp"
+#include "scene/mill_setup.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+
+namespace millsim::cli {
+
+int check_command(const std::string& file, const std::vector<std::string>& overrides) {
+  const SceneSpec scene = load_scene(file, overrides);
+  const MillModel model = build_mill(scene);
+  std::cout << "# " << scene.source << ": valid. Resolved scene (defaults filled in):\n"
+            << scene.resolved << "\n\n";
+  fmt::print("# liner: {} ({}), contact law: {} ({})\n", scene.liner.plugin->name(),
+             scene.liner.plugin->path().string(), scene.contact.plugin->name(),
+             scene.contact.plugin->path().string());
+  fmt::print("# {} balls, slice mass {:.3f} kg, mill charge {:.1f} kg\n", model.balls,
+             model.slice_mass, model.mill_mass);
+  fmt::print("# time step {:.3g} s: critical {:.3g} s, recommended <= {:.3g} s "
+             "(shortest contact {:.3g} s / {:.0f} steps)\n",
+             scene.time_step, model.time_steps.critical, model.time_steps.recommended,
+             model.time_steps.shortest_contact_time, TimeStepAdvice::steps_per_contact);
+  if (scene.time_step > model.time_steps.recommended)
+    fmt::print(
+        "# warning: the time step resolves the shortest contact in fewer than {:.0f} steps\n",
+        TimeStepAdvice::steps_per_contact);
+  return exit_ok;
+}
+
+} // namespace millsim::cli

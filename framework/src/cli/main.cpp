@@ -1,0 +1,46 @@
+// millsim: power draw of tumbling ball mills by 2D DEM (Datta, Mishra & Rajamani 1999).
+#include "cli/commands.hpp"
+#include "cli/scene_loading.hpp"
+#include "plugins/plugin_registry.hpp"
+#include "scene/scene_error.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+int main(int argc, char** argv) {
+  using namespace millsim::cli;
+  CLI::App app{"millsim: power draw of tumbling ball mills by the discrete element method"};
+  app.require_subcommand(1);
+
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "simulate a scene and report its power draw");
+  run_cmd->add_option("scene", run.scene, "scene file (TOML); none: the built-in standard scene");
+  run_cmd->add_option("--set", run.overrides, "override a scene key, e.g. charge.filling=0.5");
+  run_cmd->add_option("-o,--output", run.output, "directory for summary.json and power.csv")
+      ->capture_default_str();
+
+  std::string check_scene;
+  std::vector<std::string> check_overrides;
+  auto* check_cmd = app.add_subcommand("check", "validate a scene and print it resolved");
+  check_cmd->add_option("scene", check_scene, "scene file (TOML)")->required();
+  check_cmd->add_option("--set", check_overrides, "override a scene key");
+
+  auto* plugins_cmd = app.add_subcommand("plugins", "list the plugins millsim can load");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run_cmd) return run_command(run);
+    if (*check_cmd) return check_command(check_scene, check_overrides);
+    if (*plugins_cmd) return plugins_command();
+  } catch (const millsim::SceneError& e) {
+    fmt::print(stderr, "millsim: {}\n", e.what());
+    return exit_bad_input;
+  } catch (const millsim::PluginError& e) {
+    fmt::print(stderr, "millsim: {}\n", e.what());
+    return exit_bad_input;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "millsim: error: {}\n", e.what());
+    return exit_failure;
+  }
+  return exit_failure;
+}

@@ -1,0 +1,59 @@
+#include "cli/commands.hpp"
+#include "cli/scene_loading.hpp"
+#include "plugins/plugin_registry.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace millsim::cli {
+
+namespace {
+
+std::string bound_text(const millsim_param_spec& p) {
+  const bool lo = std::isfinite(p.min_value);
+  const bool hi = std::isfinite(p.max_value);
+  if (!lo && !hi) return "any";
+  std::string out;
+  if (lo)
+    out += fmt::format("{}{:g}", (p.flags & MILLSIM_PARAM_MIN_EXCLUSIVE) ? ">" : ">=", p.min_value);
+  if (lo && hi) out += ", ";
+  if (hi)
+    out += fmt::format("{}{:g}", (p.flags & MILLSIM_PARAM_MAX_EXCLUSIVE) ? "<" : "<=", p.max_value);
+  return out;
+}
+
+} // namespace
+
+int plugins_command() {
+  PluginRegistry registry(PluginRegistry::standard_search_path({}));
+  std::vector<std::string> problems;
+  const auto plugins = registry.discover(problems);
+  fmt::print("search path:\n");
+  for (const auto& p : registry.search_path())
+    fmt::print("  {}\n", p.string());
+  for (const auto& plugin : plugins) {
+    const auto& m = plugin->manifest();
+    fmt::print("\n{} ({} {}, ABI {}.{})\n  {}\n  reference: {}\n  path: {}\n", m.name,
+               kind_name(m.kind), m.version, m.abi_major, m.abi_minor, m.summary, m.reference,
+               plugin->path().string());
+    for (const auto& p : plugin->params()) {
+      const std::string fallback = (p.flags & MILLSIM_PARAM_REQUIRED)
+                                       ? std::string("required")
+                                       : fmt::format("default {:g}", p.default_value);
+      fmt::print("    {:<20} [{}] {}, {}; {}\n", p.name, p.unit, fallback, bound_text(p), p.doc);
+    }
+    if (m.kind == MILLSIM_KIND_CONTACT_LAW) {
+      for (size_t h = 0; h < m.contact_law->n_history; ++h) {
+        const auto& spec = m.contact_law->history[h];
+        fmt::print("    history: {} [{}], {} under i <-> j\n", spec.name, spec.unit,
+                   spec.parity > 0 ? "even" : "odd");
+      }
+    }
+  }
+  for (const auto& problem : problems)
+    fmt::print(stderr, "refused: {}\n", problem);
+  return plugins.empty() ? exit_failure : exit_ok;
+}
+
+} // namespace millsim::cli

@@ -1,0 +1,78 @@
+#include "core/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace millsim {
+
+namespace {
+
+bool overlap(const double* x, const double* y, const double* radius, uint32_t i, uint32_t j) {
+  const double dx = x[i] - x[j];
+  const double dy = y[i] - y[j];
+  const double reach = radius[i] + radius[j];
+  return dx * dx + dy * dy < reach * reach;
+}
+
+} // namespace
+
+CellGrid::CellGrid(double half_extent, double cell_size)
+    : cells_per_side_(std::max(1, static_cast<int>(std::floor(2.0 * half_extent / cell_size)))),
+      origin_(-half_extent), inv_cell_(cells_per_side_ / (2.0 * half_extent)) {
+}
+
+int CellGrid::cell_coordinate(double v) const {
+  const double c = std::floor((v - origin_) * inv_cell_);
+  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(cells_per_side_ - 1)));
+}
+
+void CellGrid::overlapping_pairs(const double* x, const double* y, const double* radius, size_t n,
+                                 std::vector<BallPair>& out) {
+  out.clear();
+  const size_t cells = static_cast<size_t>(cells_per_side_) * cells_per_side_;
+  cell_of_ball_.resize(n);
+  cell_start_.assign(cells + 1, 0);
+  for (size_t b = 0; b < n; ++b) {
+    const uint32_t c = cell_coordinate(y[b]) * cells_per_side_ + cell_coordinate(x[b]);
+    cell_of_ball_[b] = c;
+    ++cell_start_[c + 1];
+  }
+  for (size_t c = 0; c < cells; ++c)
+    cell_start_[c + 1] += cell_start_[c];
+  balls_by_cell_.resize(n);
+  for (size_t b = 0; b < n; ++b) { // counting sort keeps ball order inside each cell
+    balls_by_cell_[cell_start_[cell_of_ball_[b]]++] = static_cast<uint32_t>(b);
+  }
+  for (size_t c = cells; c > 0; --c)
+    cell_start_[c] = cell_start_[c - 1];
+  cell_start_[0] = 0;
+
+  for (uint32_t i = 0; i < n; ++i) {
+    const int cx = static_cast<int>(cell_of_ball_[i] % cells_per_side_);
+    const int cy = static_cast<int>(cell_of_ball_[i] / cells_per_side_);
+    candidates_.clear();
+    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, cells_per_side_ - 1); ++gy) {
+      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, cells_per_side_ - 1); ++gx) {
+        const uint32_t c = gy * cells_per_side_ + gx;
+        for (uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          const uint32_t j = balls_by_cell_[k];
+          if (j > i && overlap(x, y, radius, i, j)) candidates_.push_back(j);
+        }
+      }
+    }
+    std::sort(candidates_.begin(), candidates_.end());
+    for (const uint32_t j : candidates_)
+      out.push_back({i, j});
+  }
+}
+
+std::vector<BallPair> overlapping_pairs_brute_force(const double* x, const double* y,
+                                                    const double* radius, size_t n) {
+  std::vector<BallPair> out;
+  for (uint32_t i = 0; i < n; ++i)
+    for (uint32_t j = i + 1; j < n; ++j)
+      if (overlap(x, y, radius, i, j)) out.push_back({i, j});
+  return out;
+}
+
+} // namespace millsim

@@ -1,0 +1,46 @@
+// Storage behind one millsim_contact_batch, reused from step to step without allocating.
+#pragma once
+
+#include <millsim/plugin_api.h>
+
+#include <vector>
+
+namespace millsim {
+
+struct ContactBatchBuffer {
+  std::vector<double> overlap, overlap_rate, tangential_velocity, relative_spin, r_eff, m_eff;
+  std::vector<double> history;
+  std::vector<double> force_normal, force_tangential, torque_rolling;
+  std::vector<double> work_normal_damping, work_tangential_damping, work_friction_slip;
+  size_t history_width = 0;
+
+  void resize(size_t n) {
+    for (auto* v : {&overlap, &overlap_rate, &tangential_velocity, &relative_spin, &r_eff, &m_eff,
+                    &force_normal, &force_tangential, &torque_rolling, &work_normal_damping,
+                    &work_tangential_damping, &work_friction_slip})
+      v->resize(n);
+    history.resize(n * history_width);
+  }
+  size_t size() const { return overlap.size(); }
+
+  millsim_contact_batch view(double dt) {
+    return millsim_contact_batch{overlap.size(),
+                                 dt,
+                                 overlap.data(),
+                                 overlap_rate.data(),
+                                 tangential_velocity.data(),
+                                 relative_spin.data(),
+                                 r_eff.data(),
+                                 m_eff.data(),
+                                 history.data(),
+                                 history_width,
+                                 force_normal.data(),
+                                 force_tangential.data(),
+                                 torque_rolling.data(),
+                                 work_normal_damping.data(),
+                                 work_tangential_damping.data(),
+                                 work_friction_slip.data()};
+  }
+};
+
+} // namespace millsim

@@ -1,0 +1,310 @@
+#include "core/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace millsim {
+
+namespace {
+
+double grid_extent(const EngineSetup& s, const std::optional<Liner>& liner) {
+  if (s.domain_half_extent > 0.0) return s.domain_half_extent;
+  if (liner) return liner->outer_radius();
+  throw std::invalid_argument("an engine without a liner needs domain_half_extent");
+}
+
+// Verlet skin as a fraction of the smallest radius: wide enough that the list lasts tens of
+// steps at mill speeds, narrow enough that it holds few pairs that are not in contact.
+constexpr double skin_fraction = 0.2;
+
+double skin_of(const Balls& b) {
+  return b.size() ? skin_fraction * b.radius.minCoeff() : 0.0;
+}
+
+std::optional<Liner> make_liner(const EngineSetup& s) {
+  if (s.liner.empty()) return std::nullopt;
+  return Liner(s.liner, s.balls.size() ? s.balls.radius.maxCoeff() : 0.0);
+}
+
+} // namespace
+
+Engine::Engine(EngineSetup setup)
+    : balls_(std::move(setup.balls)), liner_(make_liner(setup)),
+      ball_ball_(std::move(setup.ball_ball)), ball_liner_(std::move(setup.ball_liner)),
+      dt_(setup.time_step), gravity_(setup.gravity),
+      escape_radius_(1.5 * grid_extent(setup, liner_)), skin_(skin_of(balls_)),
+      inflated_radius_(balls_.radius + 0.5 * skin_),
+      grid_(grid_extent(setup, liner_), balls_.size() ? 2.0 * inflated_radius_.maxCoeff() : 1.0) {
+  if (!ball_ball_ || (liner_ && !ball_liner_))
+    throw std::invalid_argument("the engine needs a contact model for every pair class");
+  pair_batch_.history_width = ball_ball_->history_width();
+  if (ball_liner_) wall_batch_.history_width = ball_liner_->history_width();
+  fx_ = fy_ = torque_ = Eigen::ArrayXd::Zero(balls_.size());
+  compute_forces();
+}
+
+void Engine::refresh_forces() {
+  compute_forces();
+}
+
+void Engine::kick(double half_dt) {
+  balls_.vx += half_dt * (fx_ / balls_.mass + gravity_[0]);
+  balls_.vy += half_dt * (fy_ / balls_.mass + gravity_[1]);
+  balls_.omega += half_dt * torque_ / balls_.inertia;
+}
+
+void Engine::step() {
+  kick(0.5 * dt_);
+  balls_.x += dt_ * balls_.vx;
+  balls_.y += dt_ * balls_.vy;
+  mill_angle_ += mill_omega_ * dt_;
+  time_ += dt_;
+  ++steps_;
+  compute_forces();
+  kick(0.5 * dt_);
+}
+
+void Engine::compute_forces() {
+  fx_.setZero();
+  fy_.setZero();
+  torque_.setZero();
+  ball_ball_forces();
+  if (liner_) ball_liner_forces();
+}
+
+bool Engine::neighbours_stale() const {
+  if (x_at_build_.size() != balls_.size()) return true;
+  const double limit = 0.25 * skin_ * skin_; // (skin / 2)^2
+  return ((balls_.x - x_at_build_).square() + (balls_.y - y_at_build_).square() > limit).any();
+}
+
+void Engine::ball_ball_forces() {
+  const Balls& b = balls_;
+  if (neighbours_stale()) {
+    grid_.overlapping_pairs(b.x.data(), b.y.data(), inflated_radius_.data(), b.size(), neighbours_);
+    x_at_build_ = b.x;
+    y_at_build_ = b.y;
+  }
+  pairs_.clear();
+  pair_nx_.clear();
+  pair_ny_.clear();
+  ContactBatchBuffer& batch = pair_batch_;
+  batch.overlap.clear();
+  for (const BallPair& p : neighbours_) { // sorted by (i, j), so the contacts are too
+    const double dx = b.x[p.i] - b.x[p.j];
+    const double dy = b.y[p.i] - b.y[p.j];
+    const double reach = b.radius[p.i] + b.radius[p.j];
+    const double dist2 = dx * dx + dy * dy;
+    if (dist2 >= reach * reach) continue;
+    const double dist = std::sqrt(dist2);
+    pairs_.push_back(p);
+    pair_nx_.push_back(dist > 0.0 ? dx / dist : 1.0);
+    pair_ny_.push_back(dist > 0.0 ? dy / dist : 0.0);
+    batch.overlap.push_back(reach - dist);
+  }
+  const size_t n = pairs_.size();
+  batch.resize(n);
+  const size_t width = batch.history_width;
+
+  size_t old = 0; // merge with last step's sorted pairs to carry the history over
+  for (size_t c = 0; c < n; ++c) {
+    const uint32_t i = pairs_[c].i;
+    const uint32_t j = pairs_[c].j;
+    const double nx = pair_nx_[c];
+    const double ny = pair_ny_[c];
+    const double dvx = b.vx[i] - b.vx[j];
+    const double dvy = b.vy[i] - b.vy[j];
+    const double ri = b.radius[i];
+    const double rj = b.radius[j];
+    batch.overlap_rate[c] = -(dvx * nx + dvy * ny);
+    batch.tangential_velocity[c] = -dvx * ny + dvy * nx - (ri * b.omega[i] + rj * b.omega[j]);
+    batch.relative_spin[c] = b.omega[i] - b.omega[j];
+    batch.r_eff[c] = ri * rj / (ri + rj);
+    batch.m_eff[c] = b.mass[i] * b.mass[j] / (b.mass[i] + b.mass[j]);
+    max_overlap_ratio_ = std::max(max_overlap_ratio_, batch.overlap[c] / std::min(ri, rj));
+
+    while (
+        old < previous_pairs_.size() &&
+        (previous_pairs_[old].i < i || (previous_pairs_[old].i == i && previous_pairs_[old].j < j)))
+      ++old;
+    double* row = batch.history.data() + c * width;
+    if (old < previous_pairs_.size() && previous_pairs_[old] == pairs_[c])
+      std::copy_n(previous_pair_history_.data() + old * width, width, row);
+    else
+      std::fill_n(row, width, 0.0);
+  }
+
+  millsim_contact_batch view = batch.view(dt_);
+  if (n > 0) ball_ball_->evaluate(view);
+
+  auto& ledger = ledger_.dissipated[ball_ball];
+  for (size_t c = 0; c < n; ++c) {
+    const uint32_t i = pairs_[c].i;
+    const uint32_t j = pairs_[c].j;
+    const double fn = batch.force_normal[c];
+    const double ft = batch.force_tangential[c];
+    const double nx = pair_nx_[c];
+    const double ny = pair_ny_[c];
+    const double fx = fn * nx - ft * ny; // F = F_n n + F_t t, t = (-n_y, n_x)
+    const double fy = fn * ny + ft * nx;
+    fx_[i] += fx;
+    fy_[i] += fy;
+    fx_[j] -= fx;
+    fy_[j] -= fy;
+    torque_[i] += -b.radius[i] * ft + batch.torque_rolling[c];
+    torque_[j] += -b.radius[j] * ft - batch.torque_rolling[c];
+    ledger[normal_damping] += batch.work_normal_damping[c];
+    ledger[tangential_damping] += batch.work_tangential_damping[c];
+    ledger[friction_slip] += batch.work_friction_slip[c];
+  }
+  std::swap(previous_pairs_, pairs_);
+  previous_pair_history_.swap(batch.history);
+}
+
+void Engine::ball_liner_forces() {
+  const Balls& b = balls_;
+  const double cos_a = std::cos(mill_angle_);
+  const double sin_a = std::sin(mill_angle_);
+  ContactBatchBuffer& batch = wall_batch_;
+  const size_t width = batch.history_width;
+  walls_.clear();
+  batch.resize(0);
+
+  size_t old_begin = 0; // last step's contacts of the current ball: [old_begin, old_end)
+  for (uint32_t i = 0; i < b.size(); ++i) {
+    const double ri = b.radius[i];
+    // Ball centre in the mill frame (rotate by -mill angle).
+    const double mx = cos_a * b.x[i] + sin_a * b.y[i];
+    const double my = -sin_a * b.x[i] + cos_a * b.y[i];
+    touches_.clear();
+    liner_->touches(mx, my, ri, touches_);
+    while (old_begin < previous_walls_.size() && previous_walls_[old_begin].ball < i)
+      ++old_begin;
+    size_t old_end = old_begin;
+    while (old_end < previous_walls_.size() && previous_walls_[old_end].ball == i)
+      ++old_end;
+    if (touches_.empty()) continue;
+    claimed_.assign(old_end - old_begin, 0);
+
+    for (const LinerTouch& t : touches_) {
+      const size_t c = walls_.size();
+      const double cx = cos_a * t.px - sin_a * t.py;
+      const double cy = sin_a * t.px + cos_a * t.py;
+      const double nx = cos_a * t.nx - sin_a * t.ny;
+      const double ny = sin_a * t.nx + cos_a * t.ny;
+      walls_.push_back({i, t.feature, t.surface, cx, cy, nx, ny});
+      batch.resize(c + 1);
+      // Relative velocity of the ball against the liner surface, omega_mill z x c.
+      const double dvx = b.vx[i] + mill_omega_ * cy;
+      const double dvy = b.vy[i] - mill_omega_ * cx;
+      batch.overlap[c] = t.overlap;
+      batch.overlap_rate[c] = -(dvx * nx + dvy * ny);
+      batch.tangential_velocity[c] = -dvx * ny + dvy * nx - ri * b.omega[i];
+      batch.relative_spin[c] = b.omega[i] - mill_omega_;
+      batch.r_eff[c] = ri;
+      batch.m_eff[c] = b.mass[i];
+      max_overlap_ratio_ = std::max(max_overlap_ratio_, t.overlap / ri);
+
+      // Carry the history of the same feature, or of a neighbouring one the ball slid from.
+      double* row = batch.history.data() + c * width;
+      std::fill_n(row, width, 0.0);
+      size_t match = old_end;
+      for (size_t k = old_begin; k < old_end && match == old_end; ++k)
+        if (!claimed_[k - old_begin] && previous_walls_[k].feature == t.feature) match = k;
+      for (size_t k = old_begin; k < old_end && match == old_end; ++k)
+        if (!claimed_[k - old_begin] && liner_->adjacent(previous_walls_[k].feature, t.feature))
+          match = k;
+      if (match != old_end) {
+        claimed_[match - old_begin] = 1;
+        std::copy_n(previous_wall_history_.data() + match * width, width, row);
+      }
+    }
+  }
+
+  const size_t n = walls_.size();
+  millsim_contact_batch view = batch.view(dt_);
+  if (n > 0) ball_liner_->evaluate(view);
+
+  double liner_torque = 0.0; // torque of the liner's forces on the charge about the axis
+  for (size_t c = 0; c < n; ++c) {
+    const WallContact& w = walls_[c];
+    const double fn = batch.force_normal[c];
+    const double ft = batch.force_tangential[c];
+    const double fx = fn * w.nx - ft * w.ny;
+    const double fy = fn * w.ny + ft * w.nx;
+    fx_[w.ball] += fx;
+    fy_[w.ball] += fy;
+    torque_[w.ball] += -b.radius[w.ball] * ft + batch.torque_rolling[c];
+    liner_torque += w.cx * fy - w.cy * fx + batch.torque_rolling[c];
+    auto& ledger =
+        ledger_.dissipated[w.surface == MILLSIM_SURFACE_LIFTER ? ball_lifter : ball_shell];
+    ledger[normal_damping] += batch.work_normal_damping[c];
+    ledger[tangential_damping] += batch.work_tangential_damping[c];
+    ledger[friction_slip] += batch.work_friction_slip[c];
+  }
+  ledger_.liner_work += mill_omega_ * liner_torque * dt_;
+  std::swap(previous_walls_, walls_);
+  previous_wall_history_.swap(batch.history);
+}
+
+double Engine::kinetic_energy() const {
+  return 0.5 * (balls_.mass * (balls_.vx.square() + balls_.vy.square())).sum() +
+         0.5 * (balls_.inertia * balls_.omega.square()).sum();
+}
+
+double Engine::potential_energy() const {
+  return -(balls_.mass * (gravity_[0] * balls_.x + gravity_[1] * balls_.y)).sum();
+}
+
+std::vector<ContactState> Engine::contacts() const {
+  std::vector<ContactState> out;
+  const size_t wb = pair_batch_.history_width;
+  for (size_t c = 0; c < previous_pairs_.size(); ++c) {
+    const double* h = previous_pair_history_.data() + c * wb;
+    out.push_back({previous_pairs_[c].i, static_cast<int32_t>(previous_pairs_[c].j), false,
+                   pair_batch_.overlap[c], pair_batch_.force_normal[c],
+                   pair_batch_.force_tangential[c], std::vector<double>(h, h + wb)});
+  }
+  const size_t ww = wall_batch_.history_width;
+  for (size_t c = 0; c < previous_walls_.size(); ++c) {
+    const double* h = previous_wall_history_.data() + c * ww;
+    out.push_back({previous_walls_[c].ball, previous_walls_[c].feature, true,
+                   wall_batch_.overlap[c], wall_batch_.force_normal[c],
+                   wall_batch_.force_tangential[c], std::vector<double>(h, h + ww)});
+  }
+  return out;
+}
+
+double Engine::take_max_overlap_ratio() {
+  const double r = max_overlap_ratio_;
+  max_overlap_ratio_ = 0.0;
+  return r;
+}
+
+std::string Engine::instability() const {
+  std::ostringstream why;
+  for (Eigen::Index i = 0; i < balls_.size(); ++i) {
+    const double values[] = {balls_.x[i], balls_.y[i], balls_.vx[i], balls_.vy[i], balls_.omega[i]};
+    for (const double v : values) {
+      if (!std::isfinite(v)) {
+        why << "ball " << i << " has a non-finite position or velocity at t = " << time_ << " s";
+        return why.str();
+      }
+    }
+    if (std::hypot(balls_.x[i], balls_.y[i]) > escape_radius_) {
+      why << "ball " << i << " left the mill at t = " << time_ << " s (at "
+          << std::hypot(balls_.x[i], balls_.y[i]) << " m from the axis)";
+      return why.str();
+    }
+  }
+  if (max_overlap_ratio_ > 0.5) {
+    why << "an overlap reached " << max_overlap_ratio_ << " of a ball radius by t = " << time_
+        << " s: the contacts are too soft or the time step too large";
+    return why.str();
+  }
+  return {};
+}
+
+} // namespace millsim

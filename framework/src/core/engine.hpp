@@ -1,0 +1,118 @@
+// The 2D DEM engine: discs in a turning liner, one time step at a time.
+#pragma once
+
+#include "core/balls.hpp"
+#include "core/cell_grid.hpp"
+#include "core/contact_batch_buffer.hpp"
+#include "core/energy_ledger.hpp"
+#include "core/liner.hpp"
+#include "plugins/contact_model.hpp"
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace millsim {
+
+struct EngineSetup {
+  Balls balls;
+  std::vector<millsim_primitive> liner; // closed outline in the mill frame; empty: no walls
+  std::shared_ptr<const ContactModel> ball_ball;
+  std::shared_ptr<const ContactModel> ball_liner;
+  double time_step = 1e-5;                   // [s]
+  std::array<double, 2> gravity{0.0, -9.81}; // [m/s^2]
+  double domain_half_extent = 0.0;           // [m] broad-phase grid; 0: the liner's outer radius
+};
+
+// One contact as it stood after the last step (for tests and diagnostics).
+struct ContactState {
+  uint32_t ball;
+  int32_t other; // the other ball, or the liner feature
+  bool liner;
+  double overlap;          // [m]
+  double force_normal;     // [N]
+  double force_tangential; // [N]
+  std::vector<double> history;
+};
+
+class Engine {
+public:
+  explicit Engine(EngineSetup setup);
+
+  // Angular velocity of the liner, counter-clockwise positive [rad/s].
+  void set_mill_speed(double omega) { mill_omega_ = omega; }
+  double mill_speed() const { return mill_omega_; }
+
+  // Velocity Verlet (kick-drift-kick); contact damping sees the half-step velocities.
+  void step();
+
+  double time() const { return time_; }
+  double mill_angle() const { return mill_angle_; } // [rad]
+  uint64_t steps() const { return steps_; }
+  double time_step() const { return dt_; }
+  Balls& balls() { return balls_; }
+  const Balls& balls() const { return balls_; }
+  const EnergyLedger& ledger() const { return ledger_; }
+  const Liner* liner() const { return liner_ ? &*liner_ : nullptr; }
+
+  double kinetic_energy() const;   // translation and rotation [J]
+  double potential_energy() const; // gravity, zero at the origin [J]
+  std::vector<ContactState> contacts() const;
+  // Largest overlap seen since the last call, as a fraction of the smaller radius.
+  double take_max_overlap_ratio();
+  // Empty while the state is sane; otherwise what went wrong (non-finite values, a ball
+  // outside the mill, or a ball pushed halfway into another).
+  std::string instability() const;
+  // Recomputes the forces after the caller changed the state (positions, velocities).
+  void refresh_forces();
+
+private:
+  void compute_forces();
+  void ball_ball_forces();
+  void ball_liner_forces();
+  void kick(double half_dt);
+
+  Balls balls_;
+  Eigen::ArrayXd fx_, fy_, torque_;
+  std::optional<Liner> liner_;
+  std::shared_ptr<const ContactModel> ball_ball_;
+  std::shared_ptr<const ContactModel> ball_liner_;
+  double dt_;
+  std::array<double, 2> gravity_;
+  double mill_omega_ = 0.0;
+  double mill_angle_ = 0.0;
+  double time_ = 0.0;
+  uint64_t steps_ = 0;
+  double escape_radius_;
+  double max_overlap_ratio_ = 0.0;
+  EnergyLedger ledger_;
+
+  // Verlet list: pairs closer than their radii plus `skin_`, rebuilt from the cell grid
+  // once some ball has moved half the skin since the last build.
+  bool neighbours_stale() const;
+  double skin_;
+  Eigen::ArrayXd inflated_radius_, x_at_build_, y_at_build_;
+  CellGrid grid_;
+  std::vector<BallPair> neighbours_;
+  std::vector<BallPair> pairs_, previous_pairs_;
+  ContactBatchBuffer pair_batch_;
+  std::vector<double> pair_nx_, pair_ny_;
+  std::vector<double> previous_pair_history_;
+
+  struct WallContact {
+    uint32_t ball;
+    int32_t feature;
+    int32_t surface;
+    double cx, cy; // contact point, lab frame [m]
+    double nx, ny; // normal towards the ball, lab frame
+  };
+  std::vector<WallContact> walls_, previous_walls_;
+  std::vector<LinerTouch> touches_;
+  ContactBatchBuffer wall_batch_;
+  std::vector<double> previous_wall_history_;
+  std::vector<char> claimed_;
+};
+
+} // namespace millsim

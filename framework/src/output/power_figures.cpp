@@ -1,0 +1,49 @@
+#include "output/power_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace millsim {
+
+RevolutionPower revolution_power(const RevolutionRecord& r) {
+  const double duration = r.t_end - r.t_begin;
+  RevolutionPower p{};
+  p.dissipation = r.energy.dissipated_total() / duration;
+  p.torque = r.energy.liner_work / duration;
+  for (int c = 0; c < pair_class_count; ++c)
+    p.by_class[c] = r.energy.dissipated_by_class(c) / duration;
+  for (int m = 0; m < dissipation_mode_count; ++m)
+    p.by_mode[m] = r.energy.dissipated_by_mode(m) / duration;
+  return p;
+}
+
+double PowerFigures::estimate_gap() const {
+  return std::abs(dissipation.mean - torque.mean) / std::abs(torque.mean);
+}
+
+PowerFigures power_figures(const std::vector<RevolutionRecord>& revolutions) {
+  PowerFigures f;
+  std::vector<double> dissipation, torque;
+  int measured = 0;
+  for (const auto& r : revolutions) {
+    if (!r.measured) continue;
+    ++measured;
+    const RevolutionPower p = revolution_power(r);
+    dissipation.push_back(p.dissipation);
+    torque.push_back(p.torque);
+    for (int c = 0; c < pair_class_count; ++c)
+      f.by_class[c] += p.by_class[c];
+    for (int m = 0; m < dissipation_mode_count; ++m)
+      f.by_mode[m] += p.by_mode[m];
+    f.max_overlap_ratio = std::max(f.max_overlap_ratio, r.max_overlap_ratio);
+  }
+  for (auto& v : f.by_class)
+    v /= std::max(measured, 1);
+  for (auto& v : f.by_mode)
+    v /= std::max(measured, 1);
+  f.dissipation = estimate_mean(dissipation);
+  f.torque = estimate_mean(torque);
+  return f;
+}
+
+} // namespace millsim

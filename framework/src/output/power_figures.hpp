@@ -1,0 +1,34 @@
+// The power of a run from its per-revolution energy ledgers.
+#pragma once
+
+#include "core/batch_means.hpp"
+#include "core/energy_ledger.hpp"
+#include "core/mill_run.hpp"
+
+#include <array>
+#include <vector>
+
+namespace millsim {
+
+struct RevolutionPower {
+  double dissipation;                                 // slice [W]
+  double torque;                                      // slice, mill speed x liner torque [W]
+  std::array<double, pair_class_count> by_class;      // slice dissipation [W]
+  std::array<double, dissipation_mode_count> by_mode; // slice dissipation [W]
+};
+
+RevolutionPower revolution_power(const RevolutionRecord& r);
+
+struct PowerFigures {
+  MeanEstimate dissipation;                             // slice [W], over measured revolutions
+  MeanEstimate torque;                                  // slice [W]
+  std::array<double, pair_class_count> by_class{};      // slice means [W]
+  std::array<double, dissipation_mode_count> by_mode{}; // slice means [W]
+  double max_overlap_ratio = 0.0;
+  // |dissipation - torque| / torque of the means: the integration error of the run.
+  double estimate_gap() const;
+};
+
+PowerFigures power_figures(const std::vector<RevolutionRecord>& revolutions);
+
+} // namespace millsim

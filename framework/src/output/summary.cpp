@@ -1,0 +1,104 @@
+#include "output/summary.hpp"
+
+#include <fmt/format.h>
+
+#include <sstream>
+
+namespace millsim {
+
+toml::table summary_table(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,
+                          const RunTiming& timing) {
+  const double kw = model.mass_scale / 1000.0;
+  toml::table by_class, by_mode;
+  for (int c = 0; c < pair_class_count; ++c)
+    by_class.insert(pair_class_names[c], power.by_class[c]);
+  for (int m = 0; m < dissipation_mode_count; ++m)
+    by_mode.insert(dissipation_mode_names[m], power.by_mode[m]);
+  toml::array counts;
+  for (const int n : model.ball_counts)
+    counts.push_back(n);
+
+  toml::table modelling{
+      {"power_estimate",
+       "energy dissipated in contacts per unit time, mean of per-revolution batch means, "
+       "95 % Student-t interval"},
+      {"full_mill_scaling",
+       "slice power x (filling x pi D^2/4 x L x density x (1 - porosity)) / slice ball mass"},
+      {"porosity", scene.porosity},
+      {"packing_2d", scene.charge.packing_2d},
+      {"inertia",
+       scene.charge.inertia == Inertia::disc ? "disc: m r^2 / 2" : "sphere: 2 m r^2 / 5"},
+      {"critical_speed", "42.3 / sqrt(D) rev/min"},
+      {"settling", "mill standing for run.settle_time, then turning at full speed; "
+                   "run.settle_revolutions discarded"},
+  };
+
+  return toml::table{
+      {"power_kw", power.dissipation.mean * kw},
+      {"power_kw_ci95", power.dissipation.ci95 * kw},
+      {"power_torque_kw", power.torque.mean * kw},
+      {"power_torque_kw_ci95", power.torque.ci95 * kw},
+      {"estimate_gap", power.estimate_gap()},
+      {"slice_power_w", power.dissipation.mean},
+      {"slice_power_w_ci95", power.dissipation.ci95},
+      {"slice_torque_power_w", power.torque.mean},
+      {"slice_power_by_pair_w", std::move(by_class)},
+      {"slice_power_by_mode_w", std::move(by_mode)},
+      {"revolutions_measured", power.dissipation.batches},
+      {"mill_diameter_m", scene.mill_diameter},
+      {"mill_length_m", scene.mill_length},
+      {"mill_rpm", scene.mill_rpm},
+      {"critical_speed_fraction", scene.critical_speed_fraction},
+      {"filling", scene.charge.filling},
+      {"balls", model.balls},
+      {"balls_per_size", std::move(counts)},
+      {"slice_mass_kg", model.slice_mass},
+      {"mill_charge_mass_kg", model.mill_mass},
+      {"mass_scale", model.mass_scale},
+      {"time_step_s", scene.time_step},
+      {"critical_time_step_s", model.time_steps.critical},
+      {"recommended_time_step_s", model.time_steps.recommended},
+      {"shortest_contact_time_s", model.time_steps.shortest_contact_time},
+      {"max_overlap_ratio", power.max_overlap_ratio},
+      {"steps", static_cast<int64_t>(timing.steps)},
+      {"simulated_s", timing.simulated_s},
+      {"wall_s", timing.wall_s},
+      {"particle_steps_per_s", static_cast<double>(timing.steps) * model.balls / timing.wall_s},
+      {"modelling", std::move(modelling)},
+      {"scene", scene.resolved},
+  };
+}
+
+std::string summary_json(const toml::table& summary) {
+  std::ostringstream out;
+  out << toml::json_formatter{summary} << '\n';
+  return out.str();
+}
+
+std::string summary_text(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,
+                         const RunTiming& timing) {
+  const double kw = model.mass_scale / 1000.0;
+  std::string out;
+  out += fmt::format(
+      "mill {:.3f} m x {:.3f} m, {:.0f} % filling, {:.1f} rpm ({:.0f} % critical), {} balls\n",
+      scene.mill_diameter, scene.mill_length, 100.0 * scene.charge.filling, scene.mill_rpm,
+      100.0 * scene.critical_speed_fraction, model.balls);
+  out += fmt::format("  power (dissipation)   {:9.4f} kW  +/- {:.4f} (95 %, {} revolutions)\n",
+                     power.dissipation.mean * kw, power.dissipation.ci95 * kw,
+                     power.dissipation.batches);
+  out += fmt::format("  power (shell torque)  {:9.4f} kW  +/- {:.4f}   gap {:.2f} %\n",
+                     power.torque.mean * kw, power.torque.ci95 * kw, 100.0 * power.estimate_gap());
+  out += fmt::format(
+      "  slice {:.2f} W: ball-ball {:.1f} %, ball-shell {:.1f} %, ball-lifter {:.1f} %\n",
+      power.dissipation.mean, 100.0 * power.by_class[ball_ball] / power.dissipation.mean,
+      100.0 * power.by_class[ball_shell] / power.dissipation.mean,
+      100.0 * power.by_class[ball_lifter] / power.dissipation.mean);
+  out += fmt::format("  slice mass {:.3f} kg, mill charge {:.1f} kg (x {:.1f})\n", model.slice_mass,
+                     model.mill_mass, model.mass_scale);
+  out += fmt::format("  {} steps, {:.2f} s simulated in {:.1f} s wall, {:.3g} particle-steps/s\n",
+                     timing.steps, timing.simulated_s, timing.wall_s,
+                     static_cast<double>(timing.steps) * model.balls / timing.wall_s);
+  return out;
+}
+
+} // namespace millsim

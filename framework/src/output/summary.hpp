@@ -1,0 +1,31 @@
+// summary.json and the terminal summary of a finished run.
+#pragma once
+
+#include "output/power_figures.hpp"
+#include "scene/mill_setup.hpp"
+#include "scene/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <cstdint>
+#include <string>
+
+namespace millsim {
+
+struct RunTiming {
+  uint64_t steps = 0;
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+};
+
+// Every figure of the run, the modelling choices behind it and the resolved scene.
+toml::table summary_table(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,
+                          const RunTiming& timing);
+
+std::string summary_json(const toml::table& summary);
+
+// A short table for the terminal.
+std::string summary_text(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,
+                         const RunTiming& timing);
+
+} // namespace millsim

@@ -1,0 +1,37 @@
+#include "plugins/contact_model.hpp"
+
+#include <array>
+
+namespace millsim {
+
+ContactModel::ContactModel(PluginHandle law, std::vector<double> values)
+    : law_(std::move(law)), api_(law_->manifest().contact_law), values_(std::move(values)),
+      prepared_(api_->prepared_size, 0.0) {
+  std::array<char, 512> error{};
+  if (api_->prepare(values_.data(), prepared_.data(), error.data(), error.size()) != 0) {
+    throw PluginError(std::string(law_->name()) + ": " + error.data());
+  }
+}
+
+TimeScales ContactModel::time_scales(double m_eff, double m_eff_tangential, double r_eff,
+                                     double impact_velocity) const {
+  TimeScales t{};
+  api_->time_scales(prepared_.data(), m_eff, m_eff_tangential, r_eff, impact_velocity,
+                    &t.contact_time, &t.critical_time_step);
+  return t;
+}
+
+std::vector<millsim_primitive>
+build_outline(const Plugin& geometry, const std::vector<double>& values, double shell_radius) {
+  const millsim_geometry_api* api = geometry.manifest().geometry;
+  std::array<char, 512> error{};
+  const int64_t count =
+      api->build(values.data(), shell_radius, nullptr, 0, error.data(), error.size());
+  if (count < 0) throw PluginError(std::string(geometry.name()) + ": " + error.data());
+  std::vector<millsim_primitive> outline(static_cast<size_t>(count));
+  api->build(values.data(), shell_radius, outline.data(), outline.size(), error.data(),
+             error.size());
+  return outline;
+}
+
+} // namespace millsim

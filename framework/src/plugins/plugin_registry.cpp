@@ -1,0 +1,196 @@
+#include "plugins/plugin_registry.hpp"
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace millsim {
+
+namespace {
+
+constexpr const char* plugin_suffix = ".so";
+
+std::string joined(const std::vector<fs::path>& paths) {
+  std::string out;
+  for (const auto& p : paths)
+    out += (out.empty() ? "" : ", ") + p.string();
+  return out.empty() ? "(nothing)" : out;
+}
+
+} // namespace
+
+std::string_view kind_name(int32_t kind) {
+  switch (kind) {
+  case MILLSIM_KIND_CONTACT_LAW:
+    return "contact law";
+  case MILLSIM_KIND_GEOMETRY:
+    return "geometry";
+  default:
+    return "unknown kind";
+  }
+}
+
+Plugin::Plugin(std::shared_ptr<boost::dll::shared_library> library,
+               const millsim_plugin_manifest* m, fs::path path)
+    : library_(std::move(library)), manifest_(m), path_(std::move(path)) {
+}
+
+std::span<const millsim_param_spec> Plugin::params() const {
+  if (kind() == MILLSIM_KIND_CONTACT_LAW)
+    return {manifest_->contact_law->params, manifest_->contact_law->n_params};
+  return {manifest_->geometry->params, manifest_->geometry->n_params};
+}
+
+std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& path) {
+  std::ostringstream why;
+  const std::string rebuild = "rebuild the plugin against this millsim's plugin_api.h (ABI " +
+                              std::to_string(MILLSIM_ABI_MAJOR) + "." +
+                              std::to_string(MILLSIM_ABI_MINOR) + ")";
+  if (m == nullptr) return path.string() + ": the manifest function returned null";
+  if (m->abi_major != MILLSIM_ABI_MAJOR) {
+    why << path.string() << ": built for plugin ABI " << m->abi_major << "." << m->abi_minor
+        << ", this millsim speaks ABI " << MILLSIM_ABI_MAJOR << "." << MILLSIM_ABI_MINOR << "; "
+        << rebuild;
+    return why.str();
+  }
+  if (m->abi_minor > MILLSIM_ABI_MINOR) {
+    why << path.string() << ": built for the newer plugin ABI " << m->abi_major << "."
+        << m->abi_minor << " than this millsim (" << MILLSIM_ABI_MAJOR << "." << MILLSIM_ABI_MINOR
+        << "); update millsim or " << rebuild;
+    return why.str();
+  }
+  const struct {
+    const char* what;
+    uint32_t plugin;
+    size_t host;
+  } sizes[] = {
+      {"millsim_plugin_manifest", m->manifest_size, sizeof(millsim_plugin_manifest)},
+      {"millsim_param_spec", m->param_spec_size, sizeof(millsim_param_spec)},
+      {"millsim_history_spec", m->history_spec_size, sizeof(millsim_history_spec)},
+      {"millsim_contact_batch", m->contact_batch_size, sizeof(millsim_contact_batch)},
+      {"millsim_contact_law_api", m->contact_law_api_size, sizeof(millsim_contact_law_api)},
+      {"millsim_primitive", m->primitive_size, sizeof(millsim_primitive)},
+      {"millsim_geometry_api", m->geometry_api_size, sizeof(millsim_geometry_api)},
+  };
+  for (const auto& s : sizes) {
+    if (s.plugin != s.host) {
+      why << path.string() << ": struct " << s.what << " is " << s.plugin
+          << " bytes in the plugin but " << s.host << " here (toolchain "
+          << (m->toolchain ? m->toolchain : "?") << "); " << rebuild;
+      return why.str();
+    }
+  }
+  if (m->name == nullptr || path.stem().string() != m->name) {
+    why << path.string() << ": registers the name '" << (m->name ? m->name : "")
+        << "' but a plugin's name must equal its file stem '" << path.stem().string()
+        << "'; rename the file or the plugin";
+    return why.str();
+  }
+  const bool law = m->kind == MILLSIM_KIND_CONTACT_LAW && m->contact_law != nullptr &&
+                   m->contact_law->evaluate != nullptr && m->contact_law->prepare != nullptr &&
+                   m->contact_law->time_scales != nullptr;
+  const bool geometry =
+      m->kind == MILLSIM_KIND_GEOMETRY && m->geometry != nullptr && m->geometry->build != nullptr;
+  if (!law && !geometry) {
+    return path.string() +
+           ": the manifest declares no complete contact law or geometry (kind or function "
+           "pointers missing); use MILLSIM_CONTACT_LAW or MILLSIM_GEOMETRY from millsim/sdk.hpp";
+  }
+  return {};
+}
+
+PluginRegistry::PluginRegistry(std::vector<fs::path> search_path)
+    : search_path_(std::move(search_path)) {
+}
+
+std::vector<fs::path> PluginRegistry::standard_search_path(const std::vector<fs::path>& scene) {
+  std::vector<fs::path> out(scene.begin(), scene.end());
+  if (const char* env = std::getenv("MILLSIM_PLUGIN_PATH")) {
+    std::stringstream list(env);
+    std::string item;
+    while (std::getline(list, item, ':'))
+      if (!item.empty()) out.emplace_back(item);
+  }
+  const fs::path exe_dir = boost::dll::program_location().parent_path().string();
+  out.push_back((exe_dir / ".." / "lib" / "millsim" / "plugins").lexically_normal());
+  return out;
+}
+
+PluginHandle PluginRegistry::open(const fs::path& file) {
+  const fs::path canonical = fs::weakly_canonical(file);
+  for (const auto& p : loaded_)
+    if (p->path() == canonical) return p;
+  auto library = std::make_shared<boost::dll::shared_library>();
+  try {
+    library->load(canonical.string(), boost::dll::load_mode::rtld_now);
+  } catch (const std::exception& e) {
+    throw PluginError(canonical.string() + ": cannot be loaded as a shared library (" + e.what() +
+                      ")");
+  }
+  if (!library->has(MILLSIM_MANIFEST_SYMBOL)) {
+    throw PluginError(canonical.string() + ": exports no " + MILLSIM_MANIFEST_SYMBOL +
+                      "() and is not a millsim plugin; end the plugin's source with "
+                      "MILLSIM_CONTACT_LAW(...) or MILLSIM_GEOMETRY(...) from millsim/sdk.hpp");
+  }
+  const auto manifest_fn = library->get<const millsim_plugin_manifest*()>(MILLSIM_MANIFEST_SYMBOL);
+  const millsim_plugin_manifest* manifest = manifest_fn();
+  if (std::string problem = manifest_problem(manifest, canonical); !problem.empty())
+    throw PluginError(problem);
+  auto handle = std::make_shared<const Plugin>(std::move(library), manifest, canonical);
+  loaded_.push_back(handle);
+  return handle;
+}
+
+PluginHandle PluginRegistry::load(std::string_view name, int32_t kind) {
+  for (const auto& dir : search_path_) {
+    const fs::path file = dir / (std::string(name) + plugin_suffix);
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) continue;
+    PluginHandle plugin = open(file);
+    if (plugin->kind() != kind) {
+      throw PluginError(plugin->path().string() + ": '" + std::string(name) + "' is a " +
+                        std::string(kind_name(plugin->kind())) + ", not a " +
+                        std::string(kind_name(kind)));
+    }
+    return plugin;
+  }
+  std::vector<std::string> problems;
+  std::string available;
+  for (const auto& p : discover(problems))
+    if (p->kind() == kind) available += (available.empty() ? "" : ", ") + std::string(p->name());
+  throw PluginError("no " + std::string(kind_name(kind)) + " plugin named '" + std::string(name) +
+                    "'; available: " + (available.empty() ? "none" : available) +
+                    "; searched: " + joined(search_path_));
+}
+
+std::vector<PluginHandle> PluginRegistry::discover(std::vector<std::string>& problems) {
+  std::vector<PluginHandle> found;
+  std::set<std::string> names;
+  for (const auto& dir : search_path_) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.path().extension() == plugin_suffix) files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& file : files) {
+      if (names.count(file.stem().string())) continue;
+      try {
+        PluginHandle p = open(file);
+        names.insert(std::string(p->name()));
+        found.push_back(p);
+      } catch (const PluginError& e) {
+        problems.emplace_back(e.what());
+      }
+    }
+  }
+  return found;
+}
+
+} // namespace millsim

@@ -1,0 +1,76 @@
+// Finds, loads and checks plugins (contact laws and liner geometries) by name.
+#pragma once
+
+#include <millsim/plugin_api.h>
+
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace boost::dll {
+class shared_library;
+}
+
+namespace millsim {
+
+class PluginError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+std::string_view kind_name(int32_t kind);
+
+// One loaded library with its checked manifest. The library stays loaded while any
+// handle to it (or to a model built from it) lives.
+class Plugin {
+public:
+  Plugin(std::shared_ptr<boost::dll::shared_library> library, const millsim_plugin_manifest* m,
+         std::filesystem::path path);
+  const millsim_plugin_manifest& manifest() const { return *manifest_; }
+  const std::filesystem::path& path() const { return path_; }
+  std::string_view name() const { return manifest_->name; }
+  int32_t kind() const { return manifest_->kind; }
+  std::span<const millsim_param_spec> params() const;
+
+private:
+  std::shared_ptr<boost::dll::shared_library> library_;
+  const millsim_plugin_manifest* manifest_;
+  std::filesystem::path path_;
+};
+
+using PluginHandle = std::shared_ptr<const Plugin>;
+
+// Checks what a library's manifest says about its ABI before anything else is used.
+// Returns an empty string when the manifest is acceptable, else what is wrong and the fix.
+std::string manifest_problem(const millsim_plugin_manifest* manifest,
+                             const std::filesystem::path& path);
+
+class PluginRegistry {
+public:
+  explicit PluginRegistry(std::vector<std::filesystem::path> search_path);
+
+  // The scene's [plugins] paths, then MILLSIM_PLUGIN_PATH (colon-separated), then the
+  // directory installed or built next to the millsim executable.
+  static std::vector<std::filesystem::path>
+  standard_search_path(const std::vector<std::filesystem::path>& scene_paths);
+
+  // Loads NAME.so from the first directory of the search path that has it.
+  PluginHandle load(std::string_view name, int32_t kind);
+
+  // Every plugin on the search path (first one of each name wins); problems with other
+  // libraries are appended to `problems`.
+  std::vector<PluginHandle> discover(std::vector<std::string>& problems);
+
+  const std::vector<std::filesystem::path>& search_path() const { return search_path_; }
+
+private:
+  PluginHandle open(const std::filesystem::path& file);
+  std::vector<std::filesystem::path> search_path_;
+  std::vector<PluginHandle> loaded_;
+};
+
+} // namespace millsim

@@ -1,0 +1,95 @@
+#include "scene/mill_setup.hpp"
+
+#include "plugins/contact_model.hpp"
+#include "scene/scene_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <sstream>
+
+namespace millsim {
+
+namespace {
+
+constexpr double standard_gravity = 9.81; // [m/s^2]
+
+double inertia_factor(Inertia inertia) {
+  return inertia == Inertia::disc ? 0.5 : 0.4;
+}
+
+} // namespace
+
+TimeStepAdvice time_step_advice(const SceneSpec& scene) {
+  const ContactModel law(scene.contact.plugin, scene.contact.values);
+  double d_min = scene.charge.sizes.front().diameter;
+  for (const auto& s : scene.charge.sizes)
+    d_min = std::min(d_min, s.diameter);
+  const double r = 0.5 * d_min;
+  const double m = scene.charge.density * std::numbers::pi / 6.0 * d_min * d_min * d_min;
+  const double kappa = inertia_factor(scene.charge.inertia);
+  // Tangential mode: 1/m_t = sum over bodies of 1/m + r^2/I = (1 + 1/kappa)/m per ball.
+  const double tangential = kappa / (1.0 + kappa);
+  const double v = std::sqrt(2.0 * standard_gravity * scene.mill_diameter);
+  const TimeScales pair = law.time_scales(0.5 * m, 0.5 * m * tangential, 0.5 * r, v);
+  const TimeScales wall = law.time_scales(m, m * tangential, r, v);
+  TimeStepAdvice a{};
+  a.shortest_contact_time = std::min(pair.contact_time, wall.contact_time);
+  a.critical = std::min(pair.critical_time_step, wall.critical_time_step);
+  a.recommended = a.shortest_contact_time / TimeStepAdvice::steps_per_contact;
+  return a;
+}
+
+MillModel build_mill(const SceneSpec& scene) {
+  MillModel model;
+  model.time_steps = time_step_advice(scene);
+  if (scene.time_step >= model.time_steps.critical) {
+    std::ostringstream msg;
+    msg << "time step " << scene.time_step << " s is unstable for this law and the lightest ball: "
+        << "the critical step is " << model.time_steps.critical << " s; use at most "
+        << model.time_steps.recommended << " s";
+    throw SceneError(scene.place("run.time_step"), "run.time_step", msg.str());
+  }
+  const double radius = 0.5 * scene.mill_diameter;
+  try {
+    model.setup.liner = build_outline(*scene.liner.plugin, scene.liner.values, radius);
+  } catch (const PluginError& e) {
+    throw SceneError(scene.place("liner.geometry"), "liner", e.what());
+  }
+  double d_max = 0.0;
+  for (const auto& s : scene.charge.sizes)
+    d_max = std::max(d_max, s.diameter);
+  double free_radius = 0.0;
+  try {
+    const Liner liner(model.setup.liner, 0.5 * d_max);
+    free_radius = liner.inner_radius();
+    model.liner_area = liner.enclosed_area();
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(scene.place("liner.geometry"), "liner.geometry",
+                     std::string(scene.liner.plugin->name()) + " built a bad outline: " + e.what());
+  }
+  const double mill_area = std::numbers::pi * radius * radius;
+  model.ball_counts = ball_counts(scene.charge, mill_area);
+  model.balls = std::accumulate(model.ball_counts.begin(), model.ball_counts.end(), 0);
+  try {
+    model.setup.balls = place_charge(scene.charge, model.ball_counts, free_radius, scene.seed);
+  } catch (const std::runtime_error& e) {
+    throw SceneError(scene.place("charge.filling"), "charge.filling", e.what());
+  }
+  auto law = std::make_shared<const ContactModel>(scene.contact.plugin, scene.contact.values);
+  model.setup.ball_ball = law;
+  model.setup.ball_liner = law;
+  model.setup.time_step = scene.time_step;
+  model.setup.gravity = {0.0, -standard_gravity};
+
+  model.slice_mass = model.setup.balls.mass.sum();
+  model.mill_mass = scene.charge.filling * mill_area * scene.mill_length * scene.charge.density *
+                    (1.0 - scene.porosity);
+  model.mass_scale = model.mill_mass / model.slice_mass;
+  model.schedule = {scene.settle_time, scene.settle_revolutions, scene.revolutions,
+                    2.0 * std::numbers::pi * scene.mill_rpm / 60.0};
+  return model;
+}
+
+} // namespace millsim

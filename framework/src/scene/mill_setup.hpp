@@ -1,0 +1,40 @@
+// Turns a validated scene into an engine set-up, a run schedule and the figures that
+// scale the slice to the whole mill.
+#pragma once
+
+#include "core/engine.hpp"
+#include "core/mill_run.hpp"
+#include "scene/scene.hpp"
+
+#include <vector>
+
+namespace millsim {
+
+struct TimeStepAdvice {
+  double shortest_contact_time; // lightest pair, head-on at the design impact velocity [s]
+  double critical;              // largest stable step [s]
+  double recommended;           // shortest contact time / steps_per_contact [s]
+  static constexpr double steps_per_contact = 30.0;
+};
+
+// Time scales of the scene's law for its lightest ball against another (ball-ball) and
+// against the liner, at the speed of a ball falling across the mill, sqrt(2 g D).
+TimeStepAdvice time_step_advice(const SceneSpec& scene);
+
+struct MillModel {
+  EngineSetup setup;
+  RunSchedule schedule;
+  std::vector<int> ball_counts; // per size class, in the scene's order
+  int balls = 0;
+  double slice_mass; // [kg]
+  double mill_mass;  // ball mass in the real mill: J pi D^2/4 L rho (1 - porosity) [kg]
+  double mass_scale; // mill_mass / slice_mass [1]
+  double liner_area; // free cross-section inside the liner [m^2]
+  TimeStepAdvice time_steps;
+};
+
+// Builds the liner and the charge (placed at random, reproducible from run.seed). Throws
+// SceneError when the time step is unstable or the charge does not fit.
+MillModel build_mill(const SceneSpec& scene);
+
+} // namespace millsim

@@ -1,0 +1,59 @@
+// A validated scene: plain values in SI units, the plugins it names, and the resolved
+// table (every key with the value used, defaults filled in) for printing and summaries.
+#pragma once
+
+#include "core/charge.hpp"
+#include "plugins/plugin_registry.hpp"
+#include "scene/scene_error.hpp"
+
+#include <toml++/toml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace millsim {
+
+struct PluginChoice {
+  PluginHandle plugin;
+  std::vector<double> values; // the plugin's parameters in declared order
+};
+
+struct SceneSpec {
+  std::string source; // where the scene came from, for messages
+
+  double mill_diameter;           // [m]
+  double mill_length;             // [m]
+  double mill_rpm;                // [rev/min]
+  double critical_speed_fraction; // [1]
+
+  PluginChoice liner;
+  ChargeRecipe charge;
+  double porosity; // bed porosity of the real mill, for its ball mass [1]
+  PluginChoice contact;
+
+  double time_step;       // [s]
+  int revolutions;        // measured
+  int settle_revolutions; // turning, discarded
+  double settle_time;     // mill standing [s]
+  uint64_t seed;
+
+  std::vector<std::filesystem::path> plugin_paths;
+  toml::table resolved;
+  // Where each key was given (file, line, column), for errors found after reading.
+  std::map<std::string, SourcePlace> places;
+
+  SourcePlace place(const std::string& key) const {
+    const auto it = places.find(key);
+    return it != places.end() ? it->second : SourcePlace{source, 0, 0};
+  }
+};
+
+// Critical speed of a mill of diameter D [m]: 42.3 / sqrt(D) rev/min, the form the paper
+// uses (it gives 29 rpm at 60 % for the 0.762 m mill). The exact centrifuging speed of a
+// ball of diameter d is 42.3 / sqrt(D - d).
+double critical_speed_rpm(double mill_diameter);
+
+} // namespace millsim

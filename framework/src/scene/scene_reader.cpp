@@ -1,0 +1,260 @@
+#include "scene/scene_reader.hpp"
+
+#include "scene/table_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <numeric>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace millsim {
+
+namespace {
+
+constexpr double standard_gravity = 9.81; // [m/s^2]
+const std::vector<std::string> known_tables = {"mill",    "liner", "charge",
+                                               "contact", "run",   "plugins"};
+
+const toml::table* sub_table(const toml::table& scene, std::string_view name,
+                             const std::string& source) {
+  const toml::node* n = scene.get(name);
+  if (n == nullptr) return nullptr;
+  if (!n->is_table())
+    throw SceneError(place_of(*n, source), std::string(name),
+                     "expected a table [" + std::string(name) + "]");
+  return n->as_table();
+}
+
+void reject_unknown_tables(const toml::table& scene, const std::string& source) {
+  for (auto&& [key, value] : scene) {
+    const std::string name(key.str());
+    if (std::find(known_tables.begin(), known_tables.end(), name) != known_tables.end()) continue;
+    std::string message = "unknown table";
+    if (auto guess = closest_word(name, known_tables))
+      message += "; did you mean '" + *guess + "'?";
+    throw SceneError(place_of(value, source), name, message);
+  }
+}
+
+Bounds bounds_of(const millsim_param_spec& spec) {
+  return {spec.min_value, spec.max_value, (spec.flags & MILLSIM_PARAM_MIN_EXCLUSIVE) != 0,
+          (spec.flags & MILLSIM_PARAM_MAX_EXCLUSIVE) != 0};
+}
+
+// Reads `selector` (e.g. contact.law) and then the plugin's declared parameters from the
+// same table.
+PluginChoice read_plugin(TableReader& table, std::string_view selector,
+                         std::optional<std::string> fallback, int32_t kind,
+                         PluginRegistry& registry) {
+  const std::string name = table.text(selector, std::move(fallback));
+  PluginChoice choice;
+  try {
+    choice.plugin = registry.load(name, kind);
+  } catch (const PluginError& e) {
+    throw SceneError(table.place(selector), table.qualified(selector), e.what());
+  }
+  for (const millsim_param_spec& spec : choice.plugin->params()) {
+    const bool required = (spec.flags & MILLSIM_PARAM_REQUIRED) != 0;
+    const auto fallback_value = required ? std::nullopt : std::optional<double>(spec.default_value);
+    double v = 0.0;
+    if (spec.flags & MILLSIM_PARAM_INTEGER) {
+      v = static_cast<double>(table.integer(
+          spec.name,
+          fallback_value ? std::optional<int64_t>(std::llround(*fallback_value)) : std::nullopt,
+          bounds_of(spec)));
+    } else {
+      v = table.number(spec.name, fallback_value, bounds_of(spec), spec.unit);
+    }
+    choice.values.push_back(v);
+  }
+  return choice;
+}
+
+std::vector<SizeClass> read_sizes(TableReader& charge) {
+  const toml::node* n = charge.node("sizes");
+  const std::string key = charge.qualified("sizes");
+  if (n == nullptr) throw SceneError(charge.place("sizes"), key, "required key is missing");
+  const toml::array* list = n->as_array();
+  const std::string shape = "expected [[diameter_m, mass_fraction], ...]";
+  if (list == nullptr || list->empty()) throw SceneError(charge.place("sizes"), key, shape);
+  std::vector<SizeClass> sizes;
+  toml::array resolved;
+  for (const toml::node& item : *list) {
+    const toml::array* pair = item.as_array();
+    const SourcePlace where = place_of(item, charge.place("sizes").source);
+    if (pair == nullptr || pair->size() != 2 || !(*pair)[0].is_number() || !(*pair)[1].is_number())
+      throw SceneError(where, key, shape);
+    const double d = *(*pair)[0].value<double>();
+    const double f = *(*pair)[1].value<double>();
+    if (!(d > 0.0) || !std::isfinite(d))
+      throw SceneError(where, key, "a ball diameter must be > 0 [m]");
+    if (!(f > 0.0) || !(f <= 1.0))
+      throw SceneError(where, key, "a mass fraction must be > 0 and <= 1");
+    sizes.push_back({d, f});
+    resolved.push_back(toml::array{d, f});
+  }
+  const double sum =
+      std::accumulate(sizes.begin(), sizes.end(), 0.0,
+                      [](double s, const SizeClass& c) { return s + c.mass_fraction; });
+  if (std::abs(sum - 1.0) > 1e-6) {
+    std::ostringstream msg;
+    msg << "mass fractions sum to " << sum << ", not 1";
+    throw SceneError(charge.place("sizes"), key, msg.str());
+  }
+  charge.resolve("sizes", std::move(resolved));
+  return sizes;
+}
+
+std::vector<fs::path> read_plugin_paths(const toml::table* table, const std::string& source,
+                                        const fs::path& base_dir, toml::table& resolved,
+                                        std::map<std::string, SourcePlace>& places) {
+  TableReader plugins(table, "plugins", source, resolved, places);
+  std::vector<fs::path> paths;
+  toml::array out;
+  if (const toml::node* n = plugins.node("paths")) {
+    const toml::array* list = n->as_array();
+    if (list == nullptr)
+      throw SceneError(plugins.place("paths"), "plugins.paths", "expected an array of strings");
+    for (const toml::node& item : *list) {
+      if (!item.is_string())
+        throw SceneError(place_of(item, source), "plugins.paths", "expected an array of strings");
+      fs::path p(*item.value<std::string>());
+      if (p.is_relative()) p = base_dir / p;
+      paths.push_back(p.lexically_normal());
+      out.push_back(paths.back().string());
+    }
+  }
+  plugins.resolve("paths", std::move(out));
+  plugins.reject_unknown();
+  return paths;
+}
+
+} // namespace
+
+double critical_speed_rpm(double mill_diameter) {
+  return 42.3 / std::sqrt(mill_diameter);
+}
+
+toml::table parse_scene_text(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    const auto& begin = e.source().begin;
+    throw SceneError({source, static_cast<int>(begin.line), static_cast<int>(begin.column)}, "",
+                     "TOML syntax error: " + std::string(e.description()));
+  }
+}
+
+toml::table parse_scene_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SceneError({file.string(), 0, 0}, "", "cannot open the scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scene_text(text.str(), file.string());
+}
+
+void apply_override(toml::table& scene, std::string_view assignment) {
+  const size_t eq = assignment.find('=');
+  const std::string key(assignment.substr(0, eq));
+  const SourcePlace where{"--set " + key, 0, 0};
+  if (eq == std::string_view::npos || key.empty())
+    throw SceneError(where, "", "expected KEY=VALUE, e.g. charge.filling=0.5");
+  const std::string value(assignment.substr(eq + 1));
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}}; // a bare word is a string: contact.law=my_law
+  }
+  std::vector<std::string> parts;
+  std::stringstream dotted(key);
+  for (std::string part; std::getline(dotted, part, '.');)
+    parts.push_back(part);
+  toml::table* table = &scene;
+  for (size_t k = 0; k + 1 < parts.size(); ++k) {
+    toml::node* next = table->get(parts[k]);
+    if (next == nullptr) next = &table->insert(parts[k], toml::table{}).first->second;
+    if (!next->is_table()) throw SceneError(where, key, "'" + parts[k] + "' is not a table");
+    table = next->as_table();
+  }
+  table->insert_or_assign(parts.back(), *parsed.get("v"));
+}
+
+SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
+                        const fs::path& base_dir) {
+  reject_unknown_tables(scene, source);
+  SceneSpec s;
+  s.source = source;
+  toml::table& resolved = s.resolved;
+  auto section = [&](std::string_view name) -> toml::table& {
+    return *resolved.insert(name, toml::table{}).first->second.as_table();
+  };
+  const Bounds positive{0.0, std::numeric_limits<double>::infinity(), true, false};
+
+  toml::table& plugins_out = section("plugins");
+  s.plugin_paths = read_plugin_paths(sub_table(scene, "plugins", source), source, base_dir,
+                                     plugins_out, s.places);
+  PluginRegistry registry(PluginRegistry::standard_search_path(s.plugin_paths));
+
+  TableReader mill(sub_table(scene, "mill", source), "mill", source, section("mill"), s.places);
+  s.mill_diameter = mill.number("diameter", std::nullopt, positive, "m");
+  s.mill_length = mill.number("length", std::nullopt, positive, "m");
+  const double critical = critical_speed_rpm(s.mill_diameter);
+  if (mill.has("rpm") == mill.has("critical_speed_fraction"))
+    throw SceneError(mill.place("rpm"), "mill.rpm",
+                     "give exactly one of mill.rpm and mill.critical_speed_fraction");
+  if (mill.has("rpm")) {
+    s.mill_rpm = mill.number("rpm", std::nullopt, positive, "rev/min");
+    s.critical_speed_fraction = s.mill_rpm / critical;
+    mill.resolve("critical_speed_fraction", s.critical_speed_fraction);
+  } else {
+    s.critical_speed_fraction =
+        mill.number("critical_speed_fraction", std::nullopt, {0.0, 3.0, true, false}, "1");
+    s.mill_rpm = s.critical_speed_fraction * critical;
+    mill.resolve("rpm", s.mill_rpm);
+  }
+  mill.reject_unknown();
+
+  TableReader liner(sub_table(scene, "liner", source), "liner", source, section("liner"), s.places);
+  s.liner = read_plugin(liner, "geometry", std::nullopt, MILLSIM_KIND_GEOMETRY, registry);
+  liner.reject_unknown();
+
+  TableReader charge(sub_table(scene, "charge", source), "charge", source, section("charge"),
+                     s.places);
+  s.charge.filling = charge.number("filling", std::nullopt, {0.0, 0.9, true, false}, "1");
+  s.charge.sizes = read_sizes(charge);
+  s.charge.density = charge.number("density", 7850.0, positive, "kg/m^3");
+  s.porosity = charge.number("porosity", 0.4, {0.0, 1.0, false, true}, "1");
+  s.charge.packing_2d = charge.number("packing_2d", 0.82, {0.0, 0.9069, true, false}, "1");
+  s.charge.inertia = charge.text("inertia", "disc", {"disc", "sphere"}) == "disc" ? Inertia::disc
+                                                                                  : Inertia::sphere;
+  for (const auto& size : s.charge.sizes) {
+    if (size.diameter >= 0.5 * s.mill_diameter)
+      throw SceneError(charge.place("sizes"), "charge.sizes",
+                       "a ball diameter must be less than half the mill diameter");
+  }
+  charge.reject_unknown();
+
+  TableReader contact(sub_table(scene, "contact", source), "contact", source, section("contact"),
+                      s.places);
+  s.contact =
+      read_plugin(contact, "law", "linear_spring_dashpot", MILLSIM_KIND_CONTACT_LAW, registry);
+  contact.reject_unknown();
+
+  TableReader run(sub_table(scene, "run", source), "run", source, section("run"), s.places);
+  s.time_step = run.number("time_step", 1e-5, positive, "s");
+  s.revolutions = static_cast<int>(run.integer("revolutions", 10, {2, 1e6}));
+  s.settle_revolutions = static_cast<int>(run.integer("settle_revolutions", 2, {0, 1e6}));
+  // Default: three times the free-fall time across the mill, long enough for the randomly
+  // placed balls to come to rest before the mill starts turning.
+  const double settle_default = 3.0 * std::sqrt(2.0 * s.mill_diameter / standard_gravity);
+  s.settle_time = run.number("settle_time", settle_default, {0.0, 1e6}, "s");
+  s.seed = static_cast<uint64_t>(run.integer("seed", 1, {0, 9.2e18}));
+  run.reject_unknown();
+  return s;
+}
+
+} // namespace millsim

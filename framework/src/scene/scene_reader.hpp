@@ -1,0 +1,31 @@
+// Reads a scene from TOML text into a validated SceneSpec.
+#pragma once
+
+#include "scene/scene.hpp"
+#include "scene/scene_error.hpp"
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace millsim {
+
+// Parses TOML text; syntax errors become SceneErrors with line and column.
+toml::table parse_scene_text(std::string_view text, const std::string& source);
+toml::table parse_scene_file(const std::filesystem::path& file);
+
+// Applies "KEY=VALUE" (KEY dotted, VALUE a TOML value; a bare word is taken as a string).
+void apply_override(toml::table& scene, std::string_view assignment);
+
+// Validates every key, loads the named plugins (searching the scene's [plugins] paths,
+// relative to `base_dir`, then the standard search path) and checks their parameters
+// against the plugins' declared specs.
+SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
+                        const std::filesystem::path& base_dir);
+
+// The built-in standard scene (examples/scenes/standard.toml, compiled in).
+std::string_view standard_scene_text();
+inline constexpr const char* standard_scene_name = "<standard scene>";
+
+} // namespace millsim

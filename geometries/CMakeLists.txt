@@ -1,0 +1,1 @@
+millsim_add_plugin(rectangular_lifters rectangular_lifters/rectangular_lifters.cpp)

@@ -1,0 +1,67 @@
+// Rectangular lifters on a circular shell; count = 0 gives a smooth shell.
+//
+// Each lifter is a width x height rectangle standing on the chord between its two base
+// corners, which lie on the shell (as on a flat facet of a polygonal shell): the side faces
+// are perpendicular to that chord and `height` is measured from it. The sliver between chord
+// and shell is part of the lifter, so at its centre line a lifter stands
+// height + r (1 - cos(asin(width / 2r))) above the shell.
+#include <millsim/sdk.hpp>
+#include <millsim/sdk_liner.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct RectangularLifters {
+  static constexpr const char* name = "rectangular_lifters";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* summary =
+      "N rectangular lifters of given height and width on a circular shell (count 0: smooth)";
+  static constexpr const char* reference = "Datta, Mishra & Rajamani (1999), Table 2";
+
+  static constexpr millsim_param_spec params[] = {
+      {"count", "1", "number of lifters, evenly spaced; 0 for a smooth shell", 8.0, 0.0, 1000.0,
+       MILLSIM_PARAM_INTEGER},
+      {"height", "m", "lifter height, measured from the chord between its base corners", 0.00635,
+       0.0, millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"width", "m", "lifter width (chord between its base corners)", 0.1016, 0.0,
+       millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"offset", "rad", "angle of the first lifter's centre line from the +x axis", 0.0,
+       -millsim::sdk::unbounded, millsim::sdk::unbounded, 0},
+  };
+
+  static std::string build(const double* values, double r, std::vector<millsim_primitive>& out) {
+    const int count = static_cast<int>(values[0]);
+    const double height = values[1];
+    const double width = values[2];
+    const double offset = values[3];
+    if (count == 0) {
+      out = millsim::sdk::lifter_ring(r, 0, 0.0, 0.0, {});
+      return {};
+    }
+    if (width >= 2.0 * r) return "width must be less than the mill diameter";
+    const double half_angle = std::asin(0.5 * width / r);
+    if (count * 2.0 * half_angle >= 2.0 * std::numbers::pi) {
+      return "count x width does not fit round the shell: lifters would overlap";
+    }
+    const double chord_x = r * std::cos(half_angle);
+    const double top_x = chord_x - height;
+    if (top_x <= 0.5 * r) return "height must leave at least half the mill radius free";
+    const double w2 = 0.5 * width;
+    const int32_t lifter = MILLSIM_SURFACE_LIFTER;
+    const std::vector<millsim_primitive> outline = {
+        millsim::sdk::segment(chord_x, -w2, top_x, -w2, lifter),
+        millsim::sdk::segment(top_x, -w2, top_x, w2, lifter),
+        millsim::sdk::segment(top_x, w2, chord_x, w2, lifter),
+    };
+    out = millsim::sdk::lifter_ring(r, count, offset, half_angle, outline);
+    return {};
+  }
+};
+
+} // namespace
+
+MILLSIM_GEOMETRY(RectangularLifters)

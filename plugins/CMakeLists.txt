@@ -1,0 +1,1 @@
+millsim_add_plugin(linear_spring_dashpot linear_spring_dashpot/linear_spring_dashpot.cpp)

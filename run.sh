@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds millsim and runs the built-in standard mill scene,
+# printing its power draw. Arguments go to `millsim run` (e.g. a scene file, --set K=V).
+set -euo pipefail
+cd "$(dirname "$0")"
+scripts/install-deps.sh
+scripts/build.sh
+exec build/bin/millsim run "$@"

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds millsim warning-free and runs every test through ctest.
+set -euo pipefail
+cd "$(dirname "$0")"
+scripts/install-deps.sh
+scripts/build.sh -DMILLSIM_BUILD_TESTS=ON -DMILLSIM_WARNINGS_AS_ERRORS=ON
+cd build
+ctest --output-on-failure -j "$(nproc)" --timeout 900
