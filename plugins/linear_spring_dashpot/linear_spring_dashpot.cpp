@@ -45,7 +45,7 @@ struct LinearSpringDashpot {
   };
 
   static constexpr millsim_history_spec history[] = {
-      {"shear_displacement", "m", -1},
+      {"shear_displacement", "m", +1},
   };
 
   struct Prepared {

@@ -23,15 +23,15 @@ double skin_of(const Balls& b) {
   return b.size() ? skin_fraction * b.radius.minCoeff() : 0.0;
 }
 
-std::optional<Liner> make_liner(const EngineSetup& s) {
-  if (s.liner.empty()) return std::nullopt;
-  return Liner(s.liner, s.balls.size() ? s.balls.radius.maxCoeff() : 0.0);
+std::optional<Liner> make_liner(const std::vector<millsim_primitive>& outline, const Balls& b) {
+  if (outline.empty()) return std::nullopt;
+  return Liner(outline, b.size() ? b.radius.maxCoeff() : 0.0);
 }
 
 } // namespace
 
 Engine::Engine(EngineSetup setup)
-    : balls_(std::move(setup.balls)), liner_(make_liner(setup)),
+    : balls_(std::move(setup.balls)), liner_(make_liner(setup.liner, balls_)),
       ball_ball_(std::move(setup.ball_ball)), ball_liner_(std::move(setup.ball_liner)),
       dt_(setup.time_step), gravity_(setup.gravity),
       escape_radius_(1.5 * grid_extent(setup, liner_)), skin_(skin_of(balls_)),
@@ -42,11 +42,7 @@ Engine::Engine(EngineSetup setup)
   pair_batch_.history_width = ball_ball_->history_width();
   if (ball_liner_) wall_batch_.history_width = ball_liner_->history_width();
   fx_ = fy_ = torque_ = Eigen::ArrayXd::Zero(balls_.size());
-  compute_forces();
-}
-
-void Engine::refresh_forces() {
-  compute_forces();
+  compute_forces(0.0); // forces of the initial state: no time passes, nothing is dissipated
 }
 
 void Engine::kick(double half_dt) {
@@ -62,16 +58,16 @@ void Engine::step() {
   mill_angle_ += mill_omega_ * dt_;
   time_ += dt_;
   ++steps_;
-  compute_forces();
+  compute_forces(dt_);
   kick(0.5 * dt_);
 }
 
-void Engine::compute_forces() {
+void Engine::compute_forces(double elapsed) {
   fx_.setZero();
   fy_.setZero();
   torque_.setZero();
-  ball_ball_forces();
-  if (liner_) ball_liner_forces();
+  ball_ball_forces(elapsed);
+  if (liner_) ball_liner_forces(elapsed);
 }
 
 bool Engine::neighbours_stale() const {
@@ -80,7 +76,7 @@ bool Engine::neighbours_stale() const {
   return ((balls_.x - x_at_build_).square() + (balls_.y - y_at_build_).square() > limit).any();
 }
 
-void Engine::ball_ball_forces() {
+void Engine::ball_ball_forces(double elapsed) {
   const Balls& b = balls_;
   if (neighbours_stale()) {
     grid_.overlapping_pairs(b.x.data(), b.y.data(), inflated_radius_.data(), b.size(), neighbours_);
@@ -136,7 +132,7 @@ void Engine::ball_ball_forces() {
       std::fill_n(row, width, 0.0);
   }
 
-  millsim_contact_batch view = batch.view(dt_);
+  millsim_contact_batch view = batch.view(elapsed);
   if (n > 0) ball_ball_->evaluate(view);
 
   auto& ledger = ledger_.dissipated[ball_ball];
@@ -163,7 +159,7 @@ void Engine::ball_ball_forces() {
   previous_pair_history_.swap(batch.history);
 }
 
-void Engine::ball_liner_forces() {
+void Engine::ball_liner_forces(double elapsed) {
   const Balls& b = balls_;
   const double cos_a = std::cos(mill_angle_);
   const double sin_a = std::sin(mill_angle_);
@@ -224,7 +220,7 @@ void Engine::ball_liner_forces() {
   }
 
   const size_t n = walls_.size();
-  millsim_contact_batch view = batch.view(dt_);
+  millsim_contact_batch view = batch.view(elapsed);
   if (n > 0) ball_liner_->evaluate(view);
 
   double liner_torque = 0.0; // torque of the liner's forces on the charge about the axis
@@ -244,7 +240,7 @@ void Engine::ball_liner_forces() {
     ledger[tangential_damping] += batch.work_tangential_damping[c];
     ledger[friction_slip] += batch.work_friction_slip[c];
   }
-  ledger_.liner_work += mill_omega_ * liner_torque * dt_;
+  ledger_.liner_work += mill_omega_ * liner_torque * elapsed;
   std::swap(previous_walls_, walls_);
   previous_wall_history_.swap(batch.history);
 }

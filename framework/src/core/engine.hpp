@@ -65,13 +65,13 @@ public:
   // Empty while the state is sane; otherwise what went wrong (non-finite values, a ball
   // outside the mill, or a ball pushed halfway into another).
   std::string instability() const;
-  // Recomputes the forces after the caller changed the state (positions, velocities).
-  void refresh_forces();
 
 private:
-  void compute_forces();
-  void ball_ball_forces();
-  void ball_liner_forces();
+  // Forces of the current state; `elapsed` [s] is the time the contact springs and the
+  // energy ledger advance by (0 for the initial state).
+  void compute_forces(double elapsed);
+  void ball_ball_forces(double elapsed);
+  void ball_liner_forces(double elapsed);
   void kick(double half_dt);
 
   Balls balls_;

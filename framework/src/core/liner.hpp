@@ -35,7 +35,8 @@ public:
   // The same, checking every primitive; the reference for tests.
   void touches_brute_force(double x, double y, double r, std::vector<LinerTouch>& out) const;
 
-  // Whether two features share a point, so that a contact may slide from one to the other.
+  // Whether a contact may slide from one feature to the other: they share a point, or are
+  // the two end vertices of one primitive.
   bool adjacent(int32_t a, int32_t b) const;
 
   double outer_radius() const { return outer_radius_; } // farthest point from the axis [m]

@@ -11,7 +11,7 @@ std::string format(const SourcePlace& w, const std::string& key, const std::stri
   out << w.source;
   if (w.line > 0) out << ':' << w.line << ':' << w.column;
   out << ": ";
-  if (!key.empty()) out << key << ": ";
+  if (!key.empty() && w.source != "--set " + key) out << key << ": ";
   out << message;
   return out.str();
 }

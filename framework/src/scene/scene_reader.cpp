@@ -76,7 +76,7 @@ PluginChoice read_plugin(TableReader& table, std::string_view selector,
 std::vector<SizeClass> read_sizes(TableReader& charge) {
   const toml::node* n = charge.node("sizes");
   const std::string key = charge.qualified("sizes");
-  if (n == nullptr) throw SceneError(charge.place("sizes"), key, "required key is missing");
+  if (n == nullptr) charge.missing("sizes");
   const toml::array* list = n->as_array();
   const std::string shape = "expected [[diameter_m, mass_fraction], ...]";
   if (list == nullptr || list->empty()) throw SceneError(charge.place("sizes"), key, shape);
@@ -165,9 +165,9 @@ void apply_override(toml::table& scene, std::string_view assignment) {
   const std::string value(assignment.substr(eq + 1));
   toml::table parsed;
   try {
-    parsed = toml::parse("v = " + value);
+    parsed = toml::parse("v = " + value, where.source); // the value remembers where it came from
   } catch (const toml::parse_error&) {
-    parsed = toml::table{{"v", value}}; // a bare word is a string: contact.law=my_law
+    parsed = toml::parse("v = \"\"\"" + value + "\"\"\"", where.source); // a bare word: a string
   }
   std::vector<std::string> parts;
   std::stringstream dotted(key);
@@ -180,7 +180,9 @@ void apply_override(toml::table& scene, std::string_view assignment) {
     if (!next->is_table()) throw SceneError(where, key, "'" + parts[k] + "' is not a table");
     table = next->as_table();
   }
-  table->insert_or_assign(parts.back(), *parsed.get("v"));
+  // Moved, not copied: a moved node keeps its source region, so errors name the --set.
+  parsed.get("v")->visit(
+      [&](auto&& node) { table->insert_or_assign(parts.back(), std::move(node)); });
 }
 
 SceneSpec resolve_scene(const toml::table& scene, const std::string& source,

@@ -74,6 +74,7 @@ std::optional<std::string> closest_word(std::string_view word,
 
 SourcePlace place_of(const toml::node& node, const std::string& source) {
   const auto& region = node.source();
+  if (region.path && region.path->rfind("--set ", 0) == 0) return {*region.path, 0, 0};
   if (region.begin.line == 0) return {source, 0, 0};
   return {region.path ? *region.path : source, static_cast<int>(region.begin.line),
           static_cast<int>(region.begin.column)};
@@ -102,12 +103,24 @@ SourcePlace TableReader::place(std::string_view key) const {
   return {source_, 0, 0};
 }
 
+void TableReader::missing(std::string_view key) const {
+  if (table_ != nullptr) { // a misspelt key is the likelier mistake: name it where it stands
+    for (auto&& [other, value] : *table_) {
+      if (read_.count(other.str())) continue;
+      if (closest_word(other.str(), {std::string(key)}))
+        throw SceneError(place_of(value, source_), qualified(other.str()),
+                         "unknown key; did you mean '" + std::string(key) + "'?");
+    }
+  }
+  throw SceneError(place(key), qualified(key), "required key is missing");
+}
+
 double TableReader::number(std::string_view key, std::optional<double> fallback,
                            const Bounds& bounds, std::string_view unit) {
   const toml::node* n = node(key);
   double v = 0.0;
   if (n == nullptr) {
-    if (!fallback) throw SceneError(place(key), qualified(key), "required key is missing");
+    if (!fallback) missing(key);
     v = *fallback;
   } else if (n->is_floating_point() || n->is_integer()) {
     v = *n->value<double>();
@@ -134,7 +147,7 @@ int64_t TableReader::integer(std::string_view key, std::optional<int64_t> fallba
   const toml::node* n = node(key);
   int64_t v = 0;
   if (n == nullptr) {
-    if (!fallback) throw SceneError(place(key), qualified(key), "required key is missing");
+    if (!fallback) missing(key);
     v = *fallback;
   } else if (n->is_integer()) {
     v = *n->value<int64_t>();
@@ -155,7 +168,7 @@ std::string TableReader::text(std::string_view key, std::optional<std::string> f
   const toml::node* n = node(key);
   std::string v;
   if (n == nullptr) {
-    if (!fallback) throw SceneError(place(key), qualified(key), "required key is missing");
+    if (!fallback) missing(key);
     v = *fallback;
   } else if (n->is_string()) {
     v = *n->value<std::string>();

@@ -53,6 +53,10 @@ public:
   SourcePlace place(std::string_view key) const; // of a key, or of the table if absent
   std::string qualified(std::string_view key) const { return name_ + "." + std::string(key); }
 
+  // Throws for a required key that is absent, naming a likely misspelling of it if the
+  // table has one.
+  [[noreturn]] void missing(std::string_view key) const;
+
 private:
   const toml::table* table_;
   std::string name_;

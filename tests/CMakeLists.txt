@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Physics and geometry of the engine, the built-in contact law and liner geometry; scene
+# reading; the mill as a whole; the command line. Plugins are loaded from the directory the
+# build writes them to, the CLI is run as built.
+add_executable(millsim_tests
+  test_linear_law.cpp
+  test_energy.cpp
+  test_broad_phase.cpp
+  test_liner.cpp
+  test_scene.cpp
+  test_mill.cpp
+  test_cli.cpp
+)
+target_link_libraries(millsim_tests PRIVATE millsim_core GTest::gtest_main millsim_warnings)
+target_compile_definitions(millsim_tests PRIVATE
+  MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
+  MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MILLSIM_CLI="$<TARGET_FILE:millsim>")
+add_dependencies(millsim_tests millsim linear_spring_dashpot rectangular_lifters)
+gtest_discover_tests(millsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

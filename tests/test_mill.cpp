@@ -1,0 +1,139 @@
+// The mill as a whole: charge generation, statistics, power by two independent routes,
+// the paper's validation point and determinism.
+#include "core/batch_means.hpp"
+#include "core/cell_grid.hpp"
+#include "core/charge.hpp"
+#include "core/mill_run.hpp"
+#include "output/power_figures.hpp"
+#include "scene/mill_setup.hpp"
+#include "scene_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace millsim {
+namespace {
+
+SceneSpec standard_with(const std::vector<std::string>& overrides) {
+  auto doc = parse_scene_text(standard_scene_text(), standard_scene_name);
+  for (const auto& o : overrides)
+    apply_override(doc, o);
+  return resolve_scene(doc, standard_scene_name, ".");
+}
+
+TEST(Charge, CountsFollowTheMassFractionsAndTheFilling) {
+  const SceneSpec s = standard_with({});
+  const double area = std::numbers::pi * 0.381 * 0.381;
+  const std::vector<int> counts = ball_counts(s.charge, area);
+  double disc_area = 0.0, total_mass = 0.0;
+  std::vector<double> mass(counts.size());
+  for (size_t k = 0; k < counts.size(); ++k) {
+    const double d = s.charge.sizes[k].diameter;
+    disc_area += counts[k] * std::numbers::pi * d * d / 4.0;
+    mass[k] = counts[k] * std::pow(d, 3);
+    total_mass += mass[k];
+  }
+  // One ball more or less of the largest size changes the coverage by 0.25 %.
+  EXPECT_NEAR(disc_area / (0.35 * 0.82 * area), 1.0, 0.005);
+  for (size_t k = 0; k < counts.size(); ++k) {
+    const double one_ball = std::pow(s.charge.sizes[k].diameter, 3) / total_mass;
+    EXPECT_NEAR(mass[k] / total_mass, s.charge.sizes[k].mass_fraction, one_ball) << k;
+  }
+}
+
+TEST(Charge, PlacementHasNoOverlapAndRepeatsForASeed) {
+  const SceneSpec s = standard_with({"charge.filling=0.5"});
+  const std::vector<int> counts = ball_counts(s.charge, std::numbers::pi * 0.381 * 0.381);
+  const double free_radius = 0.37;
+  const Balls a = place_charge(s.charge, counts, free_radius, 7);
+  const Balls b = place_charge(s.charge, counts, free_radius, 7);
+  const Balls c = place_charge(s.charge, counts, free_radius, 8);
+  EXPECT_TRUE((a.x == b.x).all() && (a.y == b.y).all());
+  EXPECT_FALSE((a.x == c.x).all());
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    EXPECT_LE(std::hypot(a.x[i], a.y[i]) + a.radius[i], free_radius);
+    for (Eigen::Index j = i + 1; j < a.size(); ++j)
+      ASSERT_GT(std::hypot(a.x[i] - a.x[j], a.y[i] - a.y[j]), a.radius[i] + a.radius[j]);
+  }
+  // Disc inertia with the sphere's mass, as the paper.
+  EXPECT_DOUBLE_EQ(a.inertia[0], 0.5 * a.mass[0] * a.radius[0] * a.radius[0]);
+  EXPECT_DOUBLE_EQ(a.mass[0], 7850.0 * std::numbers::pi / 6.0 * std::pow(2 * a.radius[0], 3));
+}
+
+TEST(Charge, AnImpossibleFillingIsReported) {
+  ChargeRecipe recipe{{{0.05, 1.0}}, 0.85, 0.9, 7850.0, Inertia::disc};
+  const auto counts = ball_counts(recipe, std::numbers::pi * 0.2 * 0.2);
+  EXPECT_THROW(place_charge(recipe, counts, 0.2, 1), std::runtime_error);
+}
+
+TEST(BatchMeans, StudentIntervalOfKnownSamples) {
+  const MeanEstimate e = estimate_mean({1.0, 2.0, 3.0, 4.0, 5.0});
+  EXPECT_DOUBLE_EQ(e.mean, 3.0);
+  // s = sqrt(2.5), t(0.975, 4) = 2.7764451051977987
+  EXPECT_NEAR(e.ci95, 2.7764451051977987 * std::sqrt(2.5) / std::sqrt(5.0), 1e-12);
+  EXPECT_EQ(estimate_mean({4.0}).ci95, 0.0);
+}
+
+TEST(Engine, SameSetupGivesBitIdenticalStates) {
+  const MillModel model = build_mill(standard_with({}));
+  Engine a(model.setup), b(model.setup);
+  a.set_mill_speed(model.schedule.mill_omega);
+  b.set_mill_speed(model.schedule.mill_omega);
+  for (int k = 0; k < 20000; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_TRUE((a.balls().x == b.balls().x).all());
+  EXPECT_TRUE((a.balls().omega == b.balls().omega).all());
+  EXPECT_EQ(a.ledger().dissipated_total(), b.ledger().dissipated_total());
+}
+
+TEST(Engine, VerletListFindsEveryContactOfABruteForceSearch) {
+  const MillModel model = build_mill(standard_with({"charge.filling=0.5"}));
+  Engine engine(model.setup);
+  engine.set_mill_speed(model.schedule.mill_omega);
+  size_t checked = 0;
+  for (int k = 1; k <= 40000; ++k) {
+    engine.step();
+    if (k % 97 != 0) continue;
+    const Balls& b = engine.balls();
+    const auto expected =
+        overlapping_pairs_brute_force(b.x.data(), b.y.data(), b.radius.data(), b.size());
+    std::vector<BallPair> found;
+    for (const ContactState& c : engine.contacts())
+      if (!c.liner) found.push_back({c.ball, static_cast<uint32_t>(c.other)});
+    ASSERT_EQ(found, expected) << "step " << k;
+    checked += found.size();
+  }
+  EXPECT_GT(checked, 1000u); // the balls fell and touched
+}
+
+// The paper's calibration mill at 50 % filling and 60 % of critical speed, with its contact
+// parameters and no fitting: measured power 1.215 kW. Also the conservation check: energy
+// dissipated in contacts per unit time against liner torque x mill speed.
+TEST(Mill, PaperMillAtHalfFillingMatchesTheMeasuredPower) {
+  const SceneSpec s = standard_with({"charge.filling=0.5", "run.revolutions=4"});
+  MillModel model = build_mill(s);
+  Engine engine(model.setup);
+  std::vector<RevolutionRecord> revolutions;
+  run_mill(engine, model.schedule, nullptr,
+           [&](const RevolutionRecord& r) { revolutions.push_back(r); });
+  const PowerFigures p = power_figures(revolutions);
+  const double power_kw = p.dissipation.mean * model.mass_scale / 1000.0;
+  RecordProperty("power_kw", std::to_string(power_kw));
+  RecordProperty("power_kw_ci95", std::to_string(p.dissipation.ci95 * model.mass_scale / 1000.0));
+  RecordProperty("estimate_gap", std::to_string(p.estimate_gap()));
+  EXPECT_EQ(p.dissipation.batches, 4);
+  EXPECT_LT(p.estimate_gap(), 0.02)
+      << "dissipation " << p.dissipation.mean << " W, torque " << p.torque.mean << " W";
+  EXPECT_NEAR(power_kw, 1.215, 0.15 * 1.215);
+  // Every pair class takes part, and ball-ball collisions dominate.
+  for (int c = 0; c < pair_class_count; ++c)
+    EXPECT_GT(p.by_class[c], 0.0) << c;
+  EXPECT_GT(p.by_class[ball_ball], p.by_class[ball_shell] + p.by_class[ball_lifter]);
+}
+
+} // namespace
+} // namespace millsim
