@@ -30,6 +30,7 @@ add_library(millsim_core STATIC
   src/output/power_figures.cpp
   src/output/power_csv.cpp
   src/output/summary.cpp
+  src/run/simulation.cpp
 )
 target_include_directories(millsim_core PUBLIC src)
 target_link_libraries(millsim_core
@@ -39,7 +40,6 @@ target_link_libraries(millsim_core
 # The command-line program.
 add_executable(millsim
   src/cli/main.cpp
-  src/cli/scene_loading.cpp
   src/cli/progress.cpp
   src/cli/run_command.cpp
   src/cli/check_command.cpp

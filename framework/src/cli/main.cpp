@@ -1,8 +1,9 @@
 // millsim: power draw of tumbling ball mills by 2D DEM (Datta, Mishra & Rajamani 1999).
 #include "cli/commands.hpp"
-#include "cli/scene_loading.hpp"
+#include "cli/exit_codes.hpp"
 #include "plugins/plugin_registry.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_reader.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

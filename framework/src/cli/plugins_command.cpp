@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
-#include "cli/scene_loading.hpp"
+#include "cli/exit_codes.hpp"
 #include "plugins/plugin_registry.hpp"
+#include "scene/scene_reader.hpp"
 
 #include <fmt/format.h>
 

@@ -1,10 +1,11 @@
 #include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
 #include "cli/progress.hpp"
-#include "cli/scene_loading.hpp"
 #include "output/atomic_file.hpp"
 #include "output/power_csv.hpp"
 #include "output/summary.hpp"
-#include "scene/mill_setup.hpp"
+#include "run/simulation.hpp"
+#include "scene/scene_reader.hpp"
 
 #include <fmt/format.h>
 
@@ -15,7 +16,7 @@ namespace millsim::cli {
 int run_command(const RunOptions& options) {
   // Everything that can be wrong with the input fails here, before any output exists.
   const SceneSpec scene = load_scene(options.scene, options.overrides);
-  MillModel model = build_mill(scene);
+  const MillModel model = build_mill(scene);
 
   const std::filesystem::path dir(options.output);
   std::filesystem::create_directories(dir);
@@ -24,20 +25,20 @@ int run_command(const RunOptions& options) {
 
   fmt::print(stderr, "millsim: {} balls in a {:.3f} m mill at {:.1f} rpm; output in {}\n",
              model.balls, scene.mill_diameter, scene.mill_rpm, dir.string());
-  Engine engine(model.setup);
   Progress progress(stderr);
-  std::vector<RevolutionRecord> revolutions;
+  std::vector<RevolutionRecord> so_far;
   double running_kw = 0.0;
+  SimulationResult result;
   try {
-    run_mill(
-        engine, model.schedule, [&](const RunProgress& p) { progress.update(p, running_kw); },
-        [&](const RevolutionRecord& r) {
-          revolutions.push_back(r);
-          csv.add(r);
-          running_kw = power_figures(revolutions).dissipation.mean * model.mass_scale / 1000.0;
-          progress.revolution(r.index, r.measured,
-                              revolution_power(r).dissipation * model.mass_scale / 1000.0);
-        });
+    result = simulate(model, {[&](const RunProgress& p) { progress.update(p, running_kw); },
+                              [&](const RevolutionRecord& r) {
+                                so_far.push_back(r);
+                                csv.add(r);
+                                const double kw = model.mass_scale / 1000.0;
+                                running_kw = power_figures(so_far).dissipation.mean * kw;
+                                progress.revolution(r.index, r.measured,
+                                                    revolution_power(r).dissipation * kw);
+                              }});
   } catch (const InstabilityError& e) {
     progress.finish();
     fmt::print(stderr,
@@ -48,11 +49,9 @@ int run_command(const RunOptions& options) {
   }
   progress.finish();
 
-  const RunTiming timing{engine.steps(), engine.time(), progress.elapsed_s()};
-  const PowerFigures power = power_figures(revolutions);
   write_file_atomically(dir / "summary.json",
-                        summary_json(summary_table(scene, model, power, timing)));
-  fmt::print("{}", summary_text(scene, model, power, timing));
+                        summary_json(summary_table(scene, model, result.power, result.timing)));
+  fmt::print("{}", summary_text(scene, model, result.power, result.timing));
   fmt::print("  wrote {}/summary.json and power.csv\n", dir.string());
   return exit_ok;
 }

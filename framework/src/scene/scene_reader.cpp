@@ -260,3 +260,18 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
 }
 
 } // namespace millsim
+
+namespace millsim {
+
+SceneSpec load_scene(const std::optional<std::string>& file,
+                     const std::vector<std::string>& overrides) {
+  const std::string source = file ? *file : standard_scene_name;
+  toml::table doc =
+      file ? parse_scene_file(*file) : parse_scene_text(standard_scene_text(), source);
+  for (const auto& o : overrides)
+    apply_override(doc, o);
+  const fs::path base = file ? fs::absolute(*file).parent_path() : fs::current_path();
+  return resolve_scene(doc, source, base);
+}
+
+} // namespace millsim

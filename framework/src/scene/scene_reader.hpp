@@ -5,6 +5,7 @@
 #include "scene/scene_error.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,11 @@ void apply_override(toml::table& scene, std::string_view assignment);
 // against the plugins' declared specs.
 SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
                         const std::filesystem::path& base_dir);
+
+// A scene file, or the built-in standard scene when `file` is empty, with "KEY=VALUE"
+// overrides applied; [plugins] paths are relative to the file's directory.
+SceneSpec load_scene(const std::optional<std::string>& file,
+                     const std::vector<std::string>& overrides);
 
 // The built-in standard scene (examples/scenes/standard.toml, compiled in).
 std::string_view standard_scene_text();
