@@ -31,8 +31,10 @@ add_library(millsim_core STATIC
   src/output/power_csv.cpp
   src/output/summary.cpp
   src/run/simulation.cpp
+  src/run/checkpoint.cpp
 )
 target_include_directories(millsim_core PUBLIC src)
+target_compile_definitions(millsim_core PRIVATE MILLSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(millsim_core
   PUBLIC millsim::plugin_api Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS} millsim_warnings)
@@ -42,6 +44,7 @@ add_executable(millsim
   src/cli/main.cpp
   src/cli/progress.cpp
   src/cli/run_command.cpp
+  src/cli/stop_signal.cpp
   src/cli/check_command.cpp
   src/cli/plugins_command.cpp
 )

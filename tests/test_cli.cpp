@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -135,6 +137,56 @@ TEST(Cli, RunWritesSummaryAndPowerTableIdenticallyRunToRun) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// SIGKILL at a random moment, then --resume: the final numbers equal an uninterrupted run.
+TEST(Cli, KilledRunResumesToTheUninterruptedNumbers) {
+  const std::string scene = small_mill + " --set run.revolutions=4";
+  const fs::path whole = fresh_dir("whole");
+  ASSERT_EQ(millsim("run " + scene + " -o " + whole.string()).code, 0);
+  std::random_device seed;
+  std::mt19937 rng(seed());
+  std::uniform_int_distribution<int> delay_ms(100, 800);
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const fs::path dir = fresh_dir("killed");
+    const int ms = delay_ms(rng);
+    const std::string killed = "timeout -s KILL " + std::to_string(ms / 1000.0) + " " +
+                               MILLSIM_CLI + " run " + scene + " -o " + dir.string() +
+                               " > /dev/null 2>&1";
+    ASSERT_NE(std::system(killed.c_str()), -1);
+    const Result resumed = millsim("run " + scene + " --resume -o " + dir.string());
+    ASSERT_EQ(resumed.code, 0) << "killed after " << ms << " ms: " << resumed.output;
+    EXPECT_EQ(without_timing(read(dir / "summary.json")),
+              without_timing(read(whole / "summary.json")))
+        << "killed after " << ms << " ms";
+    EXPECT_EQ(read(dir / "power.csv"), read(whole / "power.csv")) << "killed after " << ms << " ms";
+    EXPECT_FALSE(fs::exists(dir / "checkpoint.bin"));
+    fs::remove_all(dir);
+  }
+  fs::remove_all(whole);
+}
+
+// SIGINT stops after the current step with a checkpoint and a summary marked incomplete.
+TEST(Cli, InterruptedRunWritesCheckpointAndIncompleteSummary) {
+  const fs::path dir = fresh_dir("interrupted");
+  const std::string scene = small_mill + " --set run.revolutions=4";
+  const std::string interrupted = "timeout --preserve-status -s INT 0.5 " +
+                                  std::string(MILLSIM_CLI) + " run " + scene + " -o " +
+                                  dir.string() + " > /dev/null 2>&1";
+  const int status = std::system(interrupted.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  EXPECT_TRUE(fs::exists(dir / "checkpoint.bin"));
+  EXPECT_NE(read(dir / "summary.json").find("\"complete\" : false"), std::string::npos)
+      << read(dir / "summary.json");
+  const Result other =
+      millsim("run " + scene + " --set contact.friction=0.1 --resume -o " + dir.string());
+  EXPECT_EQ(other.code, 2) << other.output;
+  EXPECT_NE(other.output.find("another scene"), std::string::npos) << other.output;
+  const Result resumed = millsim("run " + scene + " --resume -o " + dir.string());
+  EXPECT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_NE(read(dir / "summary.json").find("\"complete\" : true"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 } // namespace

@@ -5,12 +5,15 @@
 #include "core/charge.hpp"
 #include "core/mill_run.hpp"
 #include "output/power_figures.hpp"
+#include "run/checkpoint.hpp"
+#include "run/simulation.hpp"
 #include "scene/mill_setup.hpp"
 #include "scene_test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace millsim {
@@ -115,13 +118,16 @@ TEST(Engine, VerletListFindsEveryContactOfABruteForceSearch) {
 // dissipated in contacts per unit time against liner torque x mill speed.
 TEST(Mill, PaperMillAtHalfFillingMatchesTheMeasuredPower) {
   const SceneSpec s = standard_with({"charge.filling=0.5", "run.revolutions=4"});
-  MillModel model = build_mill(s);
-  Engine engine(model.setup);
-  std::vector<RevolutionRecord> revolutions;
-  run_mill(engine, model.schedule, nullptr,
-           [&](const RevolutionRecord& r) { revolutions.push_back(r); });
-  const PowerFigures p = power_figures(revolutions);
+  const MillModel model = build_mill(s);
+  const SimulationResult result = simulate(s, model);
+  ASSERT_TRUE(result.complete);
+  const PowerFigures& p = result.power;
   const double power_kw = p.dissipation.mean * model.mass_scale / 1000.0;
+  std::printf("paper mill at 50 %% filling: %.4f +/- %.4f kW (dissipation), %.4f kW (torque), "
+              "gap %.2f %%, %.1f s wall\n",
+              power_kw, p.dissipation.ci95 * model.mass_scale / 1000.0,
+              p.torque.mean * model.mass_scale / 1000.0, 100.0 * p.estimate_gap(),
+              result.timing.wall_s);
   RecordProperty("power_kw", std::to_string(power_kw));
   RecordProperty("power_kw_ci95", std::to_string(p.dissipation.ci95 * model.mass_scale / 1000.0));
   RecordProperty("estimate_gap", std::to_string(p.estimate_gap()));
@@ -133,6 +139,57 @@ TEST(Mill, PaperMillAtHalfFillingMatchesTheMeasuredPower) {
   for (int c = 0; c < pair_class_count; ++c)
     EXPECT_GT(p.by_class[c], 0.0) << c;
   EXPECT_GT(p.by_class[ball_ball], p.by_class[ball_shell] + p.by_class[ball_lifter]);
+}
+
+// Stopping after an arbitrary step and resuming from the checkpoint gives exactly the
+// revolutions of an uninterrupted run.
+TEST(Checkpoint, ResumedRunEqualsUninterruptedRun) {
+  const SceneSpec s = load_scene(MILLSIM_SOURCE_DIR "/tests/scenes/small_mill.toml", {});
+  const MillModel model = build_mill(s);
+  const SimulationResult whole = simulate(s, model);
+  ASSERT_TRUE(whole.complete);
+  for (const uint64_t stop_after : {7000ull, 23456ull, 61000ull}) { // settling, turning
+    std::string checkpoint;
+    uint64_t calls = 0;
+    SimulationHooks hooks;
+    hooks.should_stop = [&] { return ++calls == stop_after; };
+    hooks.checkpoint = [&](const std::string& bytes) { checkpoint = bytes; };
+    const SimulationResult first = simulate(s, model, hooks);
+    ASSERT_FALSE(first.complete);
+    ASSERT_EQ(first.timing.steps, stop_after);
+    const SimulationResult resumed = simulate(s, model, {}, checkpoint);
+    ASSERT_TRUE(resumed.complete);
+    ASSERT_EQ(resumed.revolutions.size(), whole.revolutions.size());
+    EXPECT_EQ(resumed.timing.steps, whole.timing.steps);
+    for (size_t k = 0; k < whole.revolutions.size(); ++k) {
+      EXPECT_EQ(resumed.revolutions[k].energy.dissipated_total(),
+                whole.revolutions[k].energy.dissipated_total())
+          << "stopped after " << stop_after << ", revolution " << k + 1;
+      EXPECT_EQ(resumed.revolutions[k].energy.liner_work, whole.revolutions[k].energy.liner_work);
+      EXPECT_EQ(resumed.revolutions[k].t_end, whole.revolutions[k].t_end);
+    }
+    EXPECT_EQ(resumed.power.dissipation.mean, whole.power.dissipation.mean);
+  }
+}
+
+TEST(Checkpoint, AnotherSceneIsRefused) {
+  const SceneSpec s = load_scene(MILLSIM_SOURCE_DIR "/tests/scenes/small_mill.toml", {});
+  const MillModel model = build_mill(s);
+  std::string checkpoint;
+  SimulationHooks hooks;
+  hooks.should_stop = [] { return true; };
+  hooks.checkpoint = [&](const std::string& bytes) { checkpoint = bytes; };
+  simulate(s, model, hooks);
+  const SceneSpec other =
+      load_scene(MILLSIM_SOURCE_DIR "/tests/scenes/small_mill.toml", {"contact.friction=0.5"});
+  try {
+    simulate(other, build_mill(other), {}, checkpoint);
+    FAIL() << "a checkpoint of another scene was accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("another scene"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(simulate(s, model, {}, checkpoint.substr(0, checkpoint.size() / 2)),
+               CheckpointError);
 }
 
 } // namespace

@@ -11,6 +11,8 @@ struct RunOptions {
   std::optional<std::string> scene;
   std::vector<std::string> overrides;
   std::string output = "millsim-output";
+  bool resume = false;      // continue from OUTPUT/checkpoint.bin
+  int checkpoint_every = 1; // revolutions between checkpoints
 };
 
 int run_command(const RunOptions& options);

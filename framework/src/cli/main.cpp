@@ -19,6 +19,13 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.overrides, "override a scene key, e.g. charge.filling=0.5");
   run_cmd->add_option("-o,--output", run.output, "directory for summary.json and power.csv")
       ->capture_default_str();
+  run_cmd->add_flag("--resume", run.resume,
+                    "continue the run from DIR/checkpoint.bin (same scene and --set values)");
+  run_cmd
+      ->add_option("--checkpoint-every", run.checkpoint_every,
+                   "revolutions between checkpoints in DIR/checkpoint.bin")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 
   std::string check_scene;
   std::vector<std::string> check_overrides;

@@ -1,17 +1,33 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/progress.hpp"
+#include "cli/stop_signal.hpp"
 #include "output/atomic_file.hpp"
 #include "output/power_csv.hpp"
 #include "output/summary.hpp"
+#include "run/checkpoint.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace millsim::cli {
+
+namespace {
+
+std::optional<std::string> read_checkpoint(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+} // namespace
 
 int run_command(const RunOptions& options) {
   // Everything that can be wrong with the input fails here, before any output exists.
@@ -19,6 +35,14 @@ int run_command(const RunOptions& options) {
   const MillModel model = build_mill(scene);
 
   const std::filesystem::path dir(options.output);
+  const std::filesystem::path checkpoint_file = dir / "checkpoint.bin";
+  std::optional<std::string> resume_from;
+  if (options.resume) {
+    resume_from = read_checkpoint(checkpoint_file);
+    if (!resume_from)
+      fmt::print(stderr, "millsim: no checkpoint in {}; starting from the beginning\n",
+                 dir.string());
+  }
   std::filesystem::create_directories(dir);
   std::filesystem::remove(dir / "summary.json"); // never leave a stale result beside new rows
   PowerCsv csv(dir / "power.csv", model.mass_scale);
@@ -28,17 +52,36 @@ int run_command(const RunOptions& options) {
   Progress progress(stderr);
   std::vector<RevolutionRecord> so_far;
   double running_kw = 0.0;
+  const double kw = model.mass_scale / 1000.0;
+  auto record = [&](const RevolutionRecord& r) {
+    so_far.push_back(r);
+    csv.add(r);
+    running_kw = power_figures(so_far).dissipation.mean * kw;
+  };
+  SimulationHooks hooks;
+  hooks.progress = [&](const RunProgress& p) { progress.update(p, running_kw); };
+  hooks.revolution = [&](const RevolutionRecord& r) {
+    record(r);
+    progress.revolution(r.index, r.measured, revolution_power(r).dissipation * kw);
+  };
+  hooks.resumed = [&](const std::vector<RevolutionRecord>& done) {
+    for (const auto& r : done)
+      record(r);
+    fmt::print(stderr, "millsim: resuming after {} revolutions\n", done.size());
+  };
+  hooks.should_stop = [] { return stop_signal() != 0; };
+  hooks.checkpoint = [&](const std::string& bytes) {
+    write_file_atomically(checkpoint_file, bytes);
+  };
+  hooks.checkpoint_every = options.checkpoint_every;
+
+  install_stop_handlers();
   SimulationResult result;
   try {
-    result = simulate(model, {[&](const RunProgress& p) { progress.update(p, running_kw); },
-                              [&](const RevolutionRecord& r) {
-                                so_far.push_back(r);
-                                csv.add(r);
-                                const double kw = model.mass_scale / 1000.0;
-                                running_kw = power_figures(so_far).dissipation.mean * kw;
-                                progress.revolution(r.index, r.measured,
-                                                    revolution_power(r).dissipation * kw);
-                              }});
+    result = simulate(scene, model, hooks, resume_from);
+  } catch (const CheckpointError& e) {
+    fmt::print(stderr, "millsim: {}: {}\n", checkpoint_file.string(), e.what());
+    return exit_bad_input;
   } catch (const InstabilityError& e) {
     progress.finish();
     fmt::print(stderr,
@@ -49,8 +92,17 @@ int run_command(const RunOptions& options) {
   }
   progress.finish();
 
-  write_file_atomically(dir / "summary.json",
-                        summary_json(summary_table(scene, model, result.power, result.timing)));
+  toml::table summary = summary_table(scene, model, result.power, result.timing);
+  summary.insert("complete", result.complete);
+  write_file_atomically(dir / "summary.json", summary_json(summary));
+  if (!result.complete) {
+    fmt::print(stderr,
+               "millsim: stopped by signal {} after {} revolutions; wrote {} and an incomplete "
+               "summary; continue with --resume\n",
+               stop_signal(), result.revolutions.size(), checkpoint_file.string());
+    return 128 + stop_signal();
+  }
+  std::filesystem::remove(checkpoint_file);
   fmt::print("{}", summary_text(scene, model, result.power, result.timing));
   fmt::print("  wrote {}/summary.json and power.csv\n", dir.string());
   return exit_ok;

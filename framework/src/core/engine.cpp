@@ -273,6 +273,51 @@ std::vector<ContactState> Engine::contacts() const {
   return out;
 }
 
+void Engine::save(BinaryWriter& out) const {
+  for (const auto* a :
+       {&balls_.x, &balls_.y, &balls_.vx, &balls_.vy, &balls_.omega, &fx_, &fy_, &torque_})
+    out.put_array(*a);
+  out.put(mill_omega_);
+  out.put(mill_angle_);
+  out.put(time_);
+  out.put(steps_);
+  out.put(max_overlap_ratio_);
+  out.put(ledger_);
+  out.put_vector(previous_pairs_);
+  out.put_vector(previous_pair_history_);
+  std::vector<WallKey> walls;
+  for (const auto& w : previous_walls_)
+    walls.push_back({w.ball, w.feature});
+  out.put_vector(walls);
+  out.put_vector(previous_wall_history_);
+}
+
+void Engine::restore(BinaryReader& in) {
+  for (auto* a :
+       {&balls_.x, &balls_.y, &balls_.vx, &balls_.vy, &balls_.omega, &fx_, &fy_, &torque_}) {
+    Eigen::ArrayXd v = in.get_array();
+    if (v.size() != balls_.size())
+      throw std::runtime_error("the checkpoint holds a different number of balls");
+    *a = std::move(v);
+  }
+  mill_omega_ = in.get<double>();
+  mill_angle_ = in.get<double>();
+  time_ = in.get<double>();
+  steps_ = in.get<uint64_t>();
+  max_overlap_ratio_ = in.get<double>();
+  ledger_ = in.get<EnergyLedger>();
+  previous_pairs_ = in.get_vector<BallPair>();
+  previous_pair_history_ = in.get_vector<double>();
+  previous_walls_.clear();
+  for (const WallKey& key : in.get_vector<WallKey>()) // only ball and feature match histories
+    previous_walls_.push_back({key.ball, key.feature, 0, 0.0, 0.0, 0.0, 0.0});
+  previous_wall_history_ = in.get_vector<double>();
+  if (previous_pair_history_.size() != previous_pairs_.size() * pair_batch_.history_width ||
+      previous_wall_history_.size() != previous_walls_.size() * wall_batch_.history_width)
+    throw std::runtime_error("the checkpoint's contact histories do not fit this contact law");
+  x_at_build_.resize(0); // the neighbour list is rebuilt from the restored positions
+}
+
 double Engine::take_max_overlap_ratio() {
   const double r = max_overlap_ratio_;
   max_overlap_ratio_ = 0.0;

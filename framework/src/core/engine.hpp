@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/balls.hpp"
+#include "core/binary_io.hpp"
 #include "core/cell_grid.hpp"
 #include "core/contact_batch_buffer.hpp"
 #include "core/energy_ledger.hpp"
@@ -62,6 +63,12 @@ public:
   std::vector<ContactState> contacts() const;
   // Largest overlap seen since the last call, as a fraction of the smaller radius.
   double take_max_overlap_ratio();
+  // Everything that changes from step to step (state, forces of the last step, contact
+  // histories, ledger), for checkpoints. restore() expects an engine built from the same
+  // set-up and throws std::runtime_error when the data does not fit it.
+  void save(BinaryWriter& out) const;
+  void restore(BinaryReader& in);
+
   // Empty while the state is sane; otherwise what went wrong (non-finite values, a ball
   // outside the mill, or a ball pushed halfway into another).
   std::string instability() const;
@@ -107,6 +114,10 @@ private:
     int32_t surface;
     double cx, cy; // contact point, lab frame [m]
     double nx, ny; // normal towards the ball, lab frame
+  };
+  struct WallKey {
+    uint32_t ball;
+    int32_t feature;
   };
   std::vector<WallContact> walls_, previous_walls_;
   std::vector<LinerTouch> touches_;

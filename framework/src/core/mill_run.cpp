@@ -15,50 +15,64 @@ void check(Engine& engine) {
 
 } // namespace
 
-void run_mill(Engine& engine, const RunSchedule& s, const ProgressFn& progress,
-              const RevolutionFn& revolution) {
+RunOutcome run_mill(Engine& engine, const RunSchedule& s, RunState& state,
+                    const RunControl& control) {
   const double dt = engine.time_step();
   const auto settle_steps = static_cast<uint64_t>(std::llround(s.settle_time / dt));
   const double revolution_time = 2.0 * std::numbers::pi / s.mill_omega;
   const int total_revolutions = s.settle_revolutions + s.revolutions;
   const double end_time =
       static_cast<double>(settle_steps) * dt + total_revolutions * revolution_time;
-  double overlap_ratio = 0.0;
+  // Revolution `rev` ends at the step nearest to rev whole turns after turning started.
+  auto revolution_end = [&](int rev) {
+    return settle_steps + static_cast<uint64_t>(std::llround(rev * revolution_time / dt));
+  };
+  auto stop_requested = [&] { return control.should_stop && control.should_stop(); };
+  auto report = [&](int revolutions_done, bool turning) {
+    if (control.progress) control.progress({engine.time(), end_time, revolutions_done, turning});
+  };
 
-  engine.set_mill_speed(0.0);
-  for (uint64_t k = 1; k <= settle_steps; ++k) {
+  if (engine.steps() < settle_steps) engine.set_mill_speed(0.0);
+  while (engine.steps() < settle_steps) {
     engine.step();
-    if (k % check_interval == 0) {
+    if (engine.steps() % check_interval == 0) {
       check(engine);
-      if (progress) progress({engine.time(), end_time, 0, false});
+      report(0, false);
     }
+    if (stop_requested()) return RunOutcome::stopped;
   }
   check(engine);
 
   engine.set_mill_speed(s.mill_omega);
-  const uint64_t turn_start = engine.steps();
-  for (int rev = 1; rev <= total_revolutions; ++rev) {
-    // Revolution `rev` ends at the step nearest to rev whole turns.
-    const auto end_step =
-        turn_start + static_cast<uint64_t>(std::llround(rev * revolution_time / dt));
-    const EnergyLedger before = engine.ledger();
-    const double t_begin = engine.time();
-    while (engine.steps() < end_step) {
+  for (int rev = static_cast<int>(state.revolutions.size()) + 1; rev <= total_revolutions; ++rev) {
+    if (engine.steps() == revolution_end(rev - 1)) { // starting it, not resuming it
+      state.revolution_start_ledger = engine.ledger();
+      state.revolution_start_time = engine.time();
+      state.overlap_ratio = 0.0;
+    }
+    while (engine.steps() < revolution_end(rev)) {
       engine.step();
       if (engine.steps() % check_interval == 0) {
         check(engine);
-        overlap_ratio = std::max(overlap_ratio, engine.take_max_overlap_ratio());
-        if (progress) progress({engine.time(), end_time, rev - 1, true});
+        state.overlap_ratio = std::max(state.overlap_ratio, engine.take_max_overlap_ratio());
+        report(rev - 1, true);
       }
+      if (engine.steps() < revolution_end(rev) && stop_requested()) return RunOutcome::stopped;
     }
     check(engine);
-    overlap_ratio = std::max(overlap_ratio, engine.take_max_overlap_ratio());
-    if (revolution) {
-      revolution({rev, rev > s.settle_revolutions, t_begin, engine.time(), engine.ledger() - before,
-                  overlap_ratio});
-    }
-    overlap_ratio = 0.0;
+    state.overlap_ratio = std::max(state.overlap_ratio, engine.take_max_overlap_ratio());
+    const RevolutionRecord record{rev,
+                                  rev > s.settle_revolutions,
+                                  state.revolution_start_time,
+                                  engine.time(),
+                                  engine.ledger() - state.revolution_start_ledger,
+                                  state.overlap_ratio};
+    state.revolutions.push_back(record);
+    if (control.revolution) control.revolution(record);
+    if (control.revolution_state) control.revolution_state(state);
+    if (rev < total_revolutions && stop_requested()) return RunOutcome::stopped;
   }
+  return RunOutcome::finished;
 }
 
 } // namespace millsim

@@ -1,5 +1,6 @@
 // The run protocol of a mill scene: settle with the mill standing, turn it at full speed,
-// discard the first revolutions, then record every revolution's energy ledger.
+// discard the first revolutions, then record every revolution's energy ledger. A run can
+// stop after any step and continue later from its state.
 #pragma once
 
 #include "core/energy_ledger.hpp"
@@ -32,6 +33,15 @@ struct RevolutionRecord {
   double max_overlap_ratio;
 };
 
+// What the protocol knows beyond the engine's state; with the engine's state it is
+// everything needed to continue a run exactly.
+struct RunState {
+  std::vector<RevolutionRecord> revolutions; // finished ones
+  EnergyLedger revolution_start_ledger;      // of the revolution in progress
+  double revolution_start_time = 0.0;        // [s]
+  double overlap_ratio = 0.0;                // largest so far in the revolution in progress
+};
+
 struct RunProgress {
   double time;          // simulated [s]
   double end_time;      // of the whole run [s]
@@ -39,12 +49,18 @@ struct RunProgress {
   bool turning;
 };
 
-using ProgressFn = std::function<void(const RunProgress&)>;
-using RevolutionFn = std::function<void(const RevolutionRecord&)>;
+struct RunControl {
+  std::function<void(const RunProgress&)> progress;        // every few thousand steps
+  std::function<void(const RevolutionRecord&)> revolution; // at the end of each revolution
+  std::function<void(const RunState&)> revolution_state;   // after `revolution`, for checkpoints
+  std::function<bool()> should_stop; // asked after every step; true stops the run there
+};
 
-// Runs the schedule; calls `progress` every few thousand steps and `revolution` at the end
-// of each revolution. Throws InstabilityError when the state blows up.
-void run_mill(Engine& engine, const RunSchedule& schedule, const ProgressFn& progress,
-              const RevolutionFn& revolution);
+enum class RunOutcome { finished, stopped };
+
+// Runs the schedule from wherever `engine` and `state` stand (a fresh engine and an empty
+// state start at the beginning). Throws InstabilityError when the state blows up.
+RunOutcome run_mill(Engine& engine, const RunSchedule& schedule, RunState& state,
+                    const RunControl& control);
 
 } // namespace millsim

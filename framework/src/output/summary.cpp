@@ -33,7 +33,7 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
                    "run.settle_revolutions discarded"},
   };
 
-  return toml::table{
+  toml::table summary{
       {"power_kw", power.dissipation.mean * kw},
       {"power_kw_ci95", power.dissipation.ci95 * kw},
       {"power_torque_kw", power.torque.mean * kw},
@@ -67,6 +67,14 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
       {"modelling", std::move(modelling)},
       {"scene", scene.resolved},
   };
+  if (power.dissipation.batches == 0) { // stopped before any measured revolution
+    for (const char* key :
+         {"power_kw", "power_kw_ci95", "power_torque_kw", "power_torque_kw_ci95", "estimate_gap",
+          "slice_power_w", "slice_power_w_ci95", "slice_torque_power_w", "slice_power_by_pair_w",
+          "slice_power_by_mode_w"})
+      summary.erase(key);
+  }
+  return summary;
 }
 
 std::string summary_json(const toml::table& summary) {

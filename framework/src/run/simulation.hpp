@@ -7,22 +7,40 @@
 #include "output/summary.hpp"
 #include "scene/mill_setup.hpp"
 
+#include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace millsim {
 
 struct SimulationHooks {
-  ProgressFn progress;     // every few thousand steps; may be empty
-  RevolutionFn revolution; // after each revolution is recorded; may be empty
+  std::function<void(const RunProgress&)> progress;        // may be empty
+  std::function<void(const RevolutionRecord&)> revolution; // may be empty
+  std::function<bool()> should_stop;                       // may be empty
+  // Called once, before running, with the revolutions a resumed run already has.
+  std::function<void(const std::vector<RevolutionRecord>&)> resumed;
+  // Called with an encoded checkpoint every `checkpoint_every` revolutions and when the run
+  // stops early; may be empty.
+  std::function<void(const std::string&)> checkpoint;
+  int checkpoint_every = 1;
 };
 
 struct SimulationResult {
   std::vector<RevolutionRecord> revolutions;
   PowerFigures power;
-  RunTiming timing;
+  RunTiming timing;      // wall time includes the time before a resume
+  bool complete = false; // false when stopped early
 };
 
-// Runs the model's schedule on a fresh engine. Throws InstabilityError on blow-up.
-SimulationResult simulate(const MillModel& model, const SimulationHooks& hooks = {});
+// The scene's identity in checkpoints: its resolved form.
+std::string scene_identity(const SceneSpec& scene);
+
+// Runs the model's schedule on a fresh engine, or continues from `resume_from` (an encoded
+// checkpoint of the same scene). Throws InstabilityError on blow-up, CheckpointError for
+// a checkpoint that does not fit.
+SimulationResult simulate(const SceneSpec& scene, const MillModel& model,
+                          const SimulationHooks& hooks = {},
+                          const std::optional<std::string>& resume_from = std::nullopt);
 
 } // namespace millsim
