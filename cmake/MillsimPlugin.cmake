@@ -4,6 +4,10 @@
 function(millsim_add_plugin name)
   add_library(${name} MODULE ${ARGN})
   target_link_libraries(${name} PRIVATE millsim::plugin_api millsim_warnings)
+  if(MILLSIM_FUZZ)
+    # libFuzzer keeps pointers to coverage counters; a plugin is unloaded after each input.
+    target_compile_options(${name} PRIVATE -fno-sanitize=fuzzer-no-link)
+  endif()
   set_target_properties(${name} PROPERTIES
     PREFIX ""
     CXX_VISIBILITY_PRESET hidden

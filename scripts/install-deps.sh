@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages millsim builds with, when any is missing.
+# Installs the Debian 12 packages millsim builds with, and any named as arguments, when any
+# is missing.
 set -euo pipefail
 
 packages=(
@@ -7,6 +8,7 @@ packages=(
   libeigen3-dev libboost1.74-dev libboost-filesystem1.74-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev
+  "$@"
 )
 
 missing=()

@@ -185,6 +185,21 @@ TEST(Scene, UnstableTimeStepIsRefused) {
   }
 }
 
+TEST(Scene, AFillingThatCannotBePlacedNamesTheKey) {
+  auto doc = parse_scene_text(standard_scene_text(), "test.toml");
+  apply_override(doc, "charge.filling=0.85");
+  apply_override(doc, "charge.packing_2d=0.9");
+  apply_override(doc, "charge.sizes=[[0.12, 1.0]]");
+  const SceneSpec s = resolve_scene(doc, "test.toml", ".");
+  try {
+    build_mill(s);
+    FAIL() << "an impossible charge was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("charge.filling"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lower the filling"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Scene, CriticalTimeStepMatchesTheClosedForm) {
   const SceneSpec s = standard();
   const TimeStepAdvice a = time_step_advice(s);

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Builds millsim with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ and runs
+# the test suite there (the long paper-mill test excluded: it is covered by ./test.sh).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMILLSIM_SANITIZE=ON \
+  -DMILLSIM_BUILD_TESTS=ON -DMILLSIM_BUILD_BENCH=OFF -DMILLSIM_WARNINGS_AS_ERRORS=ON >/dev/null
+cmake --build build-asan -j "$(nproc)"
+cd build-asan
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --output-on-failure -j "$(nproc)" -E "PaperMill" --timeout 900
