@@ -1,36 +1,36 @@
 #include "output/power_csv.hpp"
 
+#include "output/atomic_file.hpp"
 #include "output/power_figures.hpp"
 
-#include <stdexcept>
+#include <sstream>
 
 namespace millsim {
 
-PowerCsv::PowerCsv(const std::filesystem::path& path, double mass_scale)
-    : out_(path, std::ios::trunc), mass_scale_(mass_scale) {
-  if (!out_) throw std::runtime_error("cannot write " + path.string());
-  out_.precision(10);
-  out_ << "revolution,measured,t_begin_s,t_end_s,mill_power_kw,mill_torque_power_kw,"
-          "slice_dissipation_w,slice_torque_power_w";
-  for (const char* c : pair_class_names)
-    out_ << ',' << c << "_w";
-  for (const char* m : dissipation_mode_names)
-    out_ << ',' << m << "_w";
-  out_ << ",max_overlap_ratio\n";
-  out_.flush();
+PowerCsv::PowerCsv(std::filesystem::path path, double mass_scale)
+    : path_(std::move(path)), mass_scale_(mass_scale) {
+  std::ostringstream header;
+  header << "revolution,measured,t_begin_s,t_end_s,mill_power_kw,mill_torque_power_kw,"
+            "slice_dissipation_w,slice_torque_power_w";
+  for (const char* c : pair_class_names) header << ',' << c << "_w";
+  for (const char* m : dissipation_mode_names) header << ',' << m << "_w";
+  header << ",max_overlap_ratio\n";
+  text_ = header.str();
+  write_file_atomically(path_, text_);
 }
 
 void PowerCsv::add(const RevolutionRecord& r) {
   const RevolutionPower p = revolution_power(r);
-  out_ << r.index << ',' << (r.measured ? 1 : 0) << ',' << r.t_begin << ',' << r.t_end << ','
-       << p.dissipation * mass_scale_ / 1000.0 << ',' << p.torque * mass_scale_ / 1000.0 << ','
-       << p.dissipation << ',' << p.torque;
-  for (const double w : p.by_class)
-    out_ << ',' << w;
-  for (const double w : p.by_mode)
-    out_ << ',' << w;
-  out_ << ',' << r.max_overlap_ratio << '\n';
-  out_.flush();
+  std::ostringstream row;
+  row.precision(10);
+  row << r.index << ',' << (r.measured ? 1 : 0) << ',' << r.t_begin << ',' << r.t_end << ','
+      << p.dissipation * mass_scale_ / 1000.0 << ',' << p.torque * mass_scale_ / 1000.0 << ','
+      << p.dissipation << ',' << p.torque;
+  for (const double w : p.by_class) row << ',' << w;
+  for (const double w : p.by_mode) row << ',' << w;
+  row << ',' << r.max_overlap_ratio << '\n';
+  text_ += row.str();
+  write_file_atomically(path_, text_);
 }
 
 } // namespace millsim

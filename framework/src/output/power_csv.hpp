@@ -1,23 +1,24 @@
-// power.csv: one row per revolution, written and flushed as each revolution ends so that
-// an interrupted run keeps what it computed.
+// power.csv: one row per revolution. The whole file is rewritten atomically as each
+// revolution ends, so an interrupted run keeps every finished row and never a torn one.
 #pragma once
 
 #include "core/mill_run.hpp"
 
 #include <filesystem>
-#include <fstream>
+#include <string>
 
 namespace millsim {
 
 class PowerCsv {
 public:
-  // `mass_scale` converts slice power to the whole mill's.
-  PowerCsv(const std::filesystem::path& path, double mass_scale);
+  // `mass_scale` converts slice power to the whole mill's. Writes the header at once.
+  PowerCsv(std::filesystem::path path, double mass_scale);
   void add(const RevolutionRecord& revolution);
 
 private:
-  std::ofstream out_;
+  std::filesystem::path path_;
   double mass_scale_;
+  std::string text_;
 };
 
 } // namespace millsim
