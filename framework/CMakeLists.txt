@@ -16,6 +16,7 @@ add_library(millsim_core STATIC
   src/plugins/plugin_registry.cpp
   src/plugins/contact_model.cpp
   src/core/liner.cpp
+  src/core/outline_check.cpp
   src/core/cell_grid.cpp
   src/core/engine.cpp
   src/core/charge.cpp
@@ -23,6 +24,7 @@ add_library(millsim_core STATIC
   src/core/mill_run.cpp
   src/scene/scene_error.cpp
   src/scene/table_reader.cpp
+  src/scene/liner_profile.cpp
   src/scene/scene_reader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/standard_scene.cpp
   src/scene/mill_setup.cpp
@@ -46,5 +48,6 @@ add_executable(millsim
   src/cli/plugins_command.cpp
 )
 target_link_libraries(millsim PRIVATE millsim_core CLI11::CLI11 millsim_warnings)
-add_dependencies(millsim linear_spring_dashpot rectangular_lifters)
+add_dependencies(millsim linear_spring_dashpot rectangular_lifters trapezoidal_lifters
+                 triangular_lifters semicircular_lifters)
 install(TARGETS millsim RUNTIME DESTINATION bin)

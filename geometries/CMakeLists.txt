@@ -1,1 +1,4 @@
 millsim_add_plugin(rectangular_lifters rectangular_lifters/rectangular_lifters.cpp)
+millsim_add_plugin(trapezoidal_lifters trapezoidal_lifters/trapezoidal_lifters.cpp)
+millsim_add_plugin(triangular_lifters triangular_lifters/triangular_lifters.cpp)
+millsim_add_plugin(semicircular_lifters semicircular_lifters/semicircular_lifters.cpp)

@@ -9,6 +9,7 @@ add_executable(millsim_tests
   test_energy.cpp
   test_broad_phase.cpp
   test_liner.cpp
+  test_geometries.cpp
   test_scene.cpp
   test_mill.cpp
   test_cli.cpp
@@ -18,5 +19,6 @@ target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
   MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MILLSIM_CLI="$<TARGET_FILE:millsim>")
-add_dependencies(millsim_tests millsim linear_spring_dashpot rectangular_lifters)
+add_dependencies(millsim_tests millsim linear_spring_dashpot rectangular_lifters
+                 trapezoidal_lifters triangular_lifters semicircular_lifters)
 gtest_discover_tests(millsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -9,7 +9,6 @@
 #include <millsim/sdk_liner.hpp>
 
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -42,14 +41,11 @@ struct RectangularLifters {
       out = millsim::sdk::lifter_ring(r, 0, 0.0, 0.0, {});
       return {};
     }
-    if (width >= 2.0 * r) return "width must be less than the mill diameter";
-    const double half_angle = std::asin(0.5 * width / r);
-    if (count * 2.0 * half_angle >= 2.0 * std::numbers::pi) {
-      return "count x width does not fit round the shell: lifters would overlap";
-    }
-    const double chord_x = r * std::cos(half_angle);
+    millsim::sdk::ChordBase base;
+    if (auto why = millsim::sdk::chord_base(r, count, width, height, "width", base); !why.empty())
+      return why;
+    const double chord_x = base.chord_x;
     const double top_x = chord_x - height;
-    if (top_x <= 0.5 * r) return "height must leave at least half the mill radius free";
     const double w2 = 0.5 * width;
     const int32_t lifter = MILLSIM_SURFACE_LIFTER;
     const std::vector<millsim_primitive> outline = {
@@ -57,7 +53,7 @@ struct RectangularLifters {
         millsim::sdk::segment(top_x, -w2, top_x, w2, lifter),
         millsim::sdk::segment(top_x, w2, chord_x, w2, lifter),
     };
-    out = millsim::sdk::lifter_ring(r, count, offset, half_angle, outline);
+    out = millsim::sdk::lifter_ring(r, count, offset, base.half_angle, outline);
     return {};
   }
 };

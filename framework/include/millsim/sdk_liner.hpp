@@ -20,6 +20,37 @@ inline millsim_primitive arc(double cx, double cy, double x0, double y0, double 
   return millsim_primitive{MILLSIM_ARC, surface, x0, y0, x1, y1, cx, cy};
 }
 
+// Clockwise arc about (cx, cy) from (x0, y0) to (x1, y1): convex seen from the charge.
+inline millsim_primitive arc_cw(double cx, double cy, double x0, double y0, double x1, double y1,
+                                int32_t surface) {
+  return millsim_primitive{MILLSIM_ARC_CW, surface, x0, y0, x1, y1, cx, cy};
+}
+
+// Where a lifter of base width `base_width` [m] stands when its two base corners lie on the
+// shell of radius `shell_radius` [m] (as on a flat facet of a polygonal shell): the base
+// corners are at polar angles +-half_angle about the lifter's centre line, on the chord
+// x = chord_x of the lifter's own frame (centre line on +x). Heights are measured from that
+// chord towards the axis, so the lifter's top is at x = chord_x - height.
+struct ChordBase {
+  double half_angle = 0.0; // [rad]
+  double chord_x = 0.0;    // [m]
+};
+
+// Checks that `count` lifters of this base width and height fit on the shell and returns ""
+// (filling `base`) or the reason they do not; `width_key` names the base width parameter.
+inline std::string chord_base(double shell_radius, int count, double base_width, double height,
+                              const std::string& width_key, ChordBase& base) {
+  const double r = shell_radius;
+  if (base_width >= 2.0 * r) return width_key + " must be less than the mill diameter";
+  base.half_angle = std::asin(0.5 * base_width / r);
+  if (count * 2.0 * base.half_angle >= 2.0 * std::numbers::pi)
+    return "count x " + width_key + " does not fit round the shell: lifters would overlap";
+  base.chord_x = r * std::cos(base.half_angle);
+  if (base.chord_x - height <= 0.5 * r)
+    return "height must leave at least half the mill radius free";
+  return {};
+}
+
 inline millsim_primitive rotated(const millsim_primitive& p, double angle) {
   const double c = std::cos(angle);
   const double s = std::sin(angle);

@@ -14,8 +14,12 @@ int check_command(const std::string& file, const std::vector<std::string>& overr
   const MillModel model = build_mill(scene);
   std::cout << "# " << scene.source << ": valid. Resolved scene (defaults filled in):\n"
             << scene.resolved << "\n\n";
-  fmt::print("# liner: {} ({}), contact law: {} ({})\n", scene.liner.plugin->name(),
-             scene.liner.plugin->path().string(), scene.contact.plugin->name(),
+  if (scene.liner_profile)
+    fmt::print("# liner: profile ({}, {} pieces)", scene.liner_profile->file.string(),
+               scene.liner_profile->outline.size());
+  else
+    fmt::print("# liner: {} ({})", scene.liner.plugin->name(), scene.liner.plugin->path().string());
+  fmt::print(", contact law: {} ({})\n", scene.contact.plugin->name(),
              scene.contact.plugin->path().string());
   fmt::print("# {} balls, slice mass {:.3f} kg, mill charge {:.1f} kg\n", model.balls,
              model.slice_mass, model.mill_mass);

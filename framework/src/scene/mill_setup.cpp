@@ -1,7 +1,10 @@
 #include "scene/mill_setup.hpp"
 
+#include "core/outline_check.hpp"
 #include "plugins/contact_model.hpp"
 #include "scene/scene_error.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -52,10 +55,17 @@ MillModel build_mill(const SceneSpec& scene) {
     throw SceneError(scene.place("run.time_step"), "run.time_step", msg.str());
   }
   const double radius = 0.5 * scene.mill_diameter;
-  try {
-    model.setup.liner = build_outline(*scene.liner.plugin, scene.liner.values, radius);
-  } catch (const PluginError& e) {
-    throw SceneError(scene.place("liner.geometry"), "liner", e.what());
+  const std::string liner_name = scene.liner_profile
+                                     ? "the profile " + scene.liner_profile->file.string()
+                                     : std::string(scene.liner.plugin->name());
+  if (scene.liner_profile) {
+    model.setup.liner = scene.liner_profile->outline;
+  } else {
+    try {
+      model.setup.liner = build_outline(*scene.liner.plugin, scene.liner.values, radius);
+    } catch (const PluginError& e) {
+      throw SceneError(scene.place("liner.geometry"), "liner", e.what());
+    }
   }
   double d_max = 0.0;
   for (const auto& s : scene.charge.sizes)
@@ -67,7 +77,12 @@ MillModel build_mill(const SceneSpec& scene) {
     model.liner_area = liner.enclosed_area();
   } catch (const std::invalid_argument& e) {
     throw SceneError(scene.place("liner.geometry"), "liner.geometry",
-                     std::string(scene.liner.plugin->name()) + " built a bad outline: " + e.what());
+                     liner_name + " built a bad outline: " + e.what());
+  }
+  if (const auto crossing = first_crossing(model.setup.liner, 1e-9 * radius)) {
+    throw SceneError(scene.place("liner.geometry"), "liner.geometry",
+                     fmt::format("{} built an outline that crosses itself: primitives {} and {}",
+                                 liner_name, crossing->first, crossing->second));
   }
   const double mill_area = std::numbers::pi * radius * radius;
   model.ball_counts = ball_counts(scene.charge, mill_area);

@@ -4,6 +4,7 @@
 
 #include "core/charge.hpp"
 #include "plugins/plugin_registry.hpp"
+#include "scene/liner_profile.hpp"
 #include "scene/scene_error.hpp"
 
 #include <toml++/toml.h>
@@ -11,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +31,8 @@ struct SceneSpec {
   double mill_rpm;                // [rev/min]
   double critical_speed_fraction; // [1]
 
-  PluginChoice liner;
+  PluginChoice liner; // the geometry plugin; empty when liner.geometry = "profile"
+  std::optional<LinerProfile> liner_profile; // liner.geometry = "profile": read from liner.file
   ChargeRecipe charge;
   double porosity; // bed porosity of the real mill, for its ball mass [1]
   PluginChoice contact;

@@ -1,5 +1,6 @@
 #include "scene/scene_reader.hpp"
 
+#include "scene/liner_profile.hpp"
 #include "scene/table_reader.hpp"
 
 #include <cmath>
@@ -221,7 +222,19 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
   mill.reject_unknown();
 
   TableReader liner(sub_table(scene, "liner", source), "liner", source, section("liner"), s.places);
-  s.liner = read_plugin(liner, "geometry", std::nullopt, MILLSIM_KIND_GEOMETRY, registry);
+  // "profile" is the host's own geometry: an outline from a file, which no plugin can read
+  // through ABI v1's double-only parameters.
+  const toml::node* geometry = liner.has("geometry") ? liner.node("geometry") : nullptr;
+  if (geometry != nullptr && geometry->value<std::string>() == "profile") {
+    liner.text("geometry", std::nullopt);
+    fs::path file(liner.text("file", std::nullopt));
+    if (file.is_relative()) file = base_dir / file;
+    file = file.lexically_normal();
+    liner.resolve("file", file.string());
+    s.liner_profile = read_liner_profile(file, 0.5 * s.mill_diameter);
+  } else {
+    s.liner = read_plugin(liner, "geometry", std::nullopt, MILLSIM_KIND_GEOMETRY, registry);
+  }
   liner.reject_unknown();
 
   TableReader charge(sub_table(scene, "charge", source), "charge", source, section("charge"),

@@ -1,0 +1,161 @@
+#include "core/outline_check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace millsim {
+
+namespace {
+
+constexpr double two_pi = 2.0 * std::numbers::pi;
+
+using Point = std::array<double, 2>;
+
+double wrap(double a) { // into [0, 2 pi)
+  a = std::fmod(a, two_pi);
+  return a < 0.0 ? a + two_pi : a;
+}
+
+// A primitive as a line piece or a circle piece.
+struct Piece {
+  bool arc;
+  Point a, b;         // start and end
+  Point c;            // arc centre
+  double rho = 0.0;   // arc radius
+  double start = 0.0; // polar angle of the start about the centre
+  double sweep = 0.0; // in the arc's own direction, (0, 2 pi]
+  bool ccw = true;
+
+  explicit Piece(const millsim_primitive& p)
+      : arc(p.type != MILLSIM_SEGMENT), a{p.x0, p.y0}, b{p.x1, p.y1}, c{p.cx, p.cy} {
+    if (!arc) return;
+    ccw = p.type == MILLSIM_ARC;
+    rho = std::hypot(p.x0 - p.cx, p.y0 - p.cy);
+    start = std::atan2(p.y0 - p.cy, p.x0 - p.cx);
+    const double end = std::atan2(p.y1 - p.cy, p.x1 - p.cx);
+    sweep = ccw ? wrap(end - start) : wrap(start - end);
+    if (sweep == 0.0) sweep = two_pi;
+  }
+  // How far along the arc (as an angle in its own direction) the polar angle `angle` lies.
+  double along(double angle) const { return ccw ? wrap(angle - start) : wrap(start - angle); }
+  // Whether a point of the arc's circle lies on the arc, within `tol_angle` of either end.
+  bool on_arc(Point q, double tol_angle) const {
+    const double u = along(std::atan2(q[1] - c[1], q[0] - c[0]));
+    return u <= sweep + tol_angle || u >= two_pi - tol_angle;
+  }
+};
+
+double cross(Point u, Point v) {
+  return u[0] * v[1] - u[1] * v[0];
+}
+Point minus(Point p, Point q) {
+  return {p[0] - q[0], p[1] - q[1]};
+}
+double dist(Point p, Point q) {
+  return std::hypot(p[0] - q[0], p[1] - q[1]);
+}
+
+// Meeting points of two pieces; `overlap` is set when they share a stretch, not a point.
+void meetings(const Piece& p, const Piece& q, double tol, std::vector<Point>& out, bool& overlap) {
+  if (!p.arc && !q.arc) {
+    const Point r = minus(p.b, p.a), s = minus(q.b, q.a), w = minus(q.a, p.a);
+    const double denom = cross(r, s);
+    const double lr = std::hypot(r[0], r[1]), ls = std::hypot(s[0], s[1]);
+    if (std::abs(denom) <= 1e-12 * lr * ls) { // parallel
+      if (std::abs(cross(w, r)) > tol * lr) return;
+      const double t0 = (w[0] * r[0] + w[1] * r[1]) / (lr * lr);
+      const double t1 = t0 + (s[0] * r[0] + s[1] * r[1]) / (lr * lr);
+      const double lo = std::max(0.0, std::min(t0, t1)), hi = std::min(1.0, std::max(t0, t1));
+      if ((hi - lo) * lr > tol)
+        overlap = true;
+      else if (hi >= lo)
+        out.push_back({p.a[0] + lo * r[0], p.a[1] + lo * r[1]});
+      return;
+    }
+    const double t = cross(w, s) / denom, u = cross(w, r) / denom;
+    const double et = tol / lr, eu = tol / ls;
+    if (t >= -et && t <= 1.0 + et && u >= -eu && u <= 1.0 + eu)
+      out.push_back({p.a[0] + t * r[0], p.a[1] + t * r[1]});
+    return;
+  }
+  if (p.arc != q.arc) { // a line piece and a circle piece
+    const Piece& line = p.arc ? q : p;
+    const Piece& circle = p.arc ? p : q;
+    const Point d = minus(line.b, line.a), f = minus(line.a, circle.c);
+    const double aa = d[0] * d[0] + d[1] * d[1], bb = 2.0 * (f[0] * d[0] + f[1] * d[1]);
+    const double cc = f[0] * f[0] + f[1] * f[1] - circle.rho * circle.rho;
+    const double disc = bb * bb - 4.0 * aa * cc;
+    if (disc < 0.0) return;
+    const double len = std::sqrt(aa), e = tol / len;
+    for (const double sign : {-1.0, 1.0}) {
+      const double t = (-bb + sign * std::sqrt(disc)) / (2.0 * aa);
+      const Point m = {line.a[0] + t * d[0], line.a[1] + t * d[1]};
+      if (t >= -e && t <= 1.0 + e && circle.on_arc(m, tol / circle.rho)) out.push_back(m);
+    }
+    return;
+  }
+  const double d = dist(p.c, q.c);
+  if (d <= tol && std::abs(p.rho - q.rho) <= tol) { // the same circle: do the ranges overlap?
+    const double eps = tol / p.rho;
+    // Two stretches of one circle share more than a point when an end or the middle of one
+    // lies strictly inside the other.
+    auto inside = [eps](const Piece& outer, double angle) {
+      const double u = outer.along(angle);
+      return u > eps && u < outer.sweep - eps;
+    };
+    auto middle = [](const Piece& x) {
+      return x.ccw ? x.start + 0.5 * x.sweep : x.start - 0.5 * x.sweep;
+    };
+    auto finish = [](const Piece& x) { return x.ccw ? x.start + x.sweep : x.start - x.sweep; };
+    if (inside(p, q.start) || inside(p, finish(q)) || inside(p, middle(q)) || inside(q, p.start) ||
+        inside(q, finish(p)) || inside(q, middle(p))) {
+      overlap = true;
+      return;
+    }
+    for (const Point& end : {q.a, q.b})
+      if (p.on_arc(end, eps)) out.push_back(end);
+    return;
+  }
+  if (d > p.rho + q.rho + tol || d < std::abs(p.rho - q.rho) - tol || d == 0.0) return;
+  const double along = (d * d + p.rho * p.rho - q.rho * q.rho) / (2.0 * d);
+  const double h = std::sqrt(std::max(0.0, p.rho * p.rho - along * along));
+  const Point u = {(q.c[0] - p.c[0]) / d, (q.c[1] - p.c[1]) / d};
+  const Point base = {p.c[0] + along * u[0], p.c[1] + along * u[1]};
+  for (const double sign : {-1.0, 1.0}) {
+    const Point m = {base[0] - sign * h * u[1], base[1] + sign * h * u[0]};
+    if (p.on_arc(m, tol / p.rho) && q.on_arc(m, tol / q.rho)) out.push_back(m);
+  }
+}
+
+} // namespace
+
+std::optional<std::pair<int, int>> first_crossing(const std::vector<millsim_primitive>& outline,
+                                                  double tolerance) {
+  const int n = static_cast<int>(outline.size());
+  std::vector<Piece> pieces;
+  pieces.reserve(outline.size());
+  for (const auto& p : outline)
+    pieces.emplace_back(p);
+  std::vector<Point> points;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      points.clear();
+      bool overlap = false;
+      meetings(pieces[i], pieces[j], tolerance, points, overlap);
+      if (overlap) return std::pair{i, j};
+      // Neighbours meet at their shared vertex (both ends when the outline has two pieces).
+      std::vector<Point> shared;
+      if (j == i + 1) shared.push_back(pieces[j].a);
+      if (i == 0 && j == n - 1) shared.push_back(pieces[i].a);
+      for (const Point& m : points) {
+        const bool at_shared = std::any_of(shared.begin(), shared.end(),
+                                           [&](const Point& v) { return dist(m, v) <= tolerance; });
+        if (!at_shared) return std::pair{i, j};
+      }
+    }
+  return std::nullopt;
+}
+
+} // namespace millsim

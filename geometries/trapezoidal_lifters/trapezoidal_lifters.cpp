@@ -1,0 +1,69 @@
+// Trapezoidal lifters on a circular shell; count = 0 gives a smooth shell.
+//
+// Each lifter is a symmetric trapezoid standing on the chord between its two base corners,
+// which lie on the shell (the rectangular_lifters convention): the base is `base_width` wide,
+// the top face `top_width` wide and parallel to the chord at `height` from it. Top and base
+// widths are the parametrisation because they are what a liner drawing gives; the face angle
+// to the chord follows as atan(2 height / (base_width - top_width)). top_width = base_width
+// is a rectangular lifter. The sliver between chord and shell is part of the lifter.
+#include <millsim/sdk.hpp>
+#include <millsim/sdk_liner.hpp>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+struct TrapezoidalLifters {
+  static constexpr const char* name = "trapezoidal_lifters";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* summary =
+      "N symmetric trapezoidal lifters (height, base and top widths) on a circular shell";
+  static constexpr const char* reference = "Datta, Mishra & Rajamani (1999), lifter shape study";
+
+  static constexpr millsim_param_spec params[] = {
+      {"count", "1", "number of lifters, evenly spaced; 0 for a smooth shell", 8.0, 0.0, 1000.0,
+       MILLSIM_PARAM_INTEGER},
+      {"height", "m", "lifter height, measured from the chord between its base corners", 0.025, 0.0,
+       millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"base_width", "m", "width of the base (chord between the base corners on the shell)", 0.051,
+       0.0, millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"top_width", "m", "width of the top face, at most base_width", 0.0255, 0.0,
+       millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"offset", "rad", "angle of the first lifter's centre line from the +x axis", 0.0,
+       -millsim::sdk::unbounded, millsim::sdk::unbounded, 0},
+  };
+
+  static std::string build(const double* values, double r, std::vector<millsim_primitive>& out) {
+    const int count = static_cast<int>(values[0]);
+    const double height = values[1];
+    const double base_width = values[2];
+    const double top_width = values[3];
+    const double offset = values[4];
+    if (count == 0) {
+      out = millsim::sdk::lifter_ring(r, 0, 0.0, 0.0, {});
+      return {};
+    }
+    if (top_width > base_width)
+      return "top_width must not exceed base_width: the faces would overhang the base";
+    millsim::sdk::ChordBase base;
+    if (auto why = millsim::sdk::chord_base(r, count, base_width, height, "base_width", base);
+        !why.empty())
+      return why;
+    const double b2 = 0.5 * base_width;
+    const double t2 = 0.5 * top_width;
+    const double top_x = base.chord_x - height;
+    const int32_t lifter = MILLSIM_SURFACE_LIFTER;
+    const std::vector<millsim_primitive> outline = {
+        millsim::sdk::segment(base.chord_x, -b2, top_x, -t2, lifter),
+        millsim::sdk::segment(top_x, -t2, top_x, t2, lifter),
+        millsim::sdk::segment(top_x, t2, base.chord_x, b2, lifter),
+    };
+    out = millsim::sdk::lifter_ring(r, count, offset, base.half_angle, outline);
+    return {};
+  }
+};
+
+} // namespace
+
+MILLSIM_GEOMETRY(TrapezoidalLifters)
