@@ -23,6 +23,8 @@ find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(tomlplusplus 3.3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(millsim_warnings INTERFACE)
 target_compile_options(millsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

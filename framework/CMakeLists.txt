@@ -39,6 +39,16 @@ target_link_libraries(millsim_core
   PUBLIC millsim::plugin_api Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS} millsim_warnings)
 
+# Pictures of the mill (Cairo), apart from the engine so that it never depends on them.
+add_library(millsim_render STATIC
+  src/render/colour_scale.cpp
+  src/render/picture_annotations.cpp
+  src/render/mill_picture.cpp
+  src/render/scene_view.cpp
+  src/render/snapshot_writer.cpp
+)
+target_link_libraries(millsim_render PUBLIC millsim_core PkgConfig::CAIRO PRIVATE millsim_warnings)
+
 # The command-line program.
 add_executable(millsim
   src/cli/main.cpp
@@ -46,8 +56,9 @@ add_executable(millsim
   src/cli/run_command.cpp
   src/cli/check_command.cpp
   src/cli/plugins_command.cpp
+  src/cli/render_command.cpp
 )
-target_link_libraries(millsim PRIVATE millsim_core CLI11::CLI11 millsim_warnings)
+target_link_libraries(millsim PRIVATE millsim_core millsim_render CLI11::CLI11 millsim_warnings)
 add_dependencies(millsim linear_spring_dashpot rectangular_lifters trapezoidal_lifters
                  triangular_lifters semicircular_lifters)
 install(TARGETS millsim RUNTIME DESTINATION bin)

@@ -11,10 +11,16 @@ struct RunOptions {
   std::optional<std::string> scene;
   std::vector<std::string> overrides;
   std::string output = "millsim-output";
+  std::vector<double> snapshot_times; // [s] simulated
+  double snapshot_every = 0.0;        // [s]; 0: none
+  std::string colour_by = "speed";    // "speed" or "size"
 };
 
 int run_command(const RunOptions& options);
 int check_command(const std::string& scene, const std::vector<std::string>& overrides);
 int plugins_command();
+// Draws the scene's liner alone into `output` (PNG), for checking a geometry.
+int render_command(const std::string& scene, const std::vector<std::string>& overrides,
+                   const std::string& output);
 
 } // namespace millsim::cli

@@ -20,6 +20,19 @@ int main(int argc, char** argv) {
   run_cmd->add_option("-o,--output", run.output, "directory for summary.json and power.csv")
       ->capture_default_str();
 
+  run_cmd
+      ->add_option("--snapshot", run.snapshot_times,
+                   "write PNG frames at these simulated times [s], e.g. 4.5,6.2")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber);
+  run_cmd
+      ->add_option("--snapshot-every", run.snapshot_every,
+                   "write a PNG frame every DT simulated seconds [s]")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--colour-by", run.colour_by, "ball colours in the frames")
+      ->check(CLI::IsMember({"speed", "size"}))
+      ->capture_default_str();
+
   std::string check_scene;
   std::vector<std::string> check_overrides;
   auto* check_cmd = app.add_subcommand("check", "validate a scene and print it resolved");
@@ -28,11 +41,19 @@ int main(int argc, char** argv) {
 
   auto* plugins_cmd = app.add_subcommand("plugins", "list the plugins millsim can load");
 
+  std::string render_scene, render_output = "liner.png";
+  std::vector<std::string> render_overrides;
+  auto* render_cmd = app.add_subcommand("render", "draw a scene's liner alone (PNG)");
+  render_cmd->add_option("scene", render_scene, "scene file (TOML)")->required();
+  render_cmd->add_option("--set", render_overrides, "override a scene key");
+  render_cmd->add_option("-o,--output", render_output, "PNG file")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check_scene, check_overrides);
     if (*plugins_cmd) return plugins_command();
+    if (*render_cmd) return render_command(render_scene, render_overrides, render_output);
   } catch (const millsim::SceneError& e) {
     fmt::print(stderr, "millsim: {}\n", e.what());
     return exit_bad_input;

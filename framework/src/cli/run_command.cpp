@@ -4,12 +4,15 @@
 #include "output/atomic_file.hpp"
 #include "output/power_csv.hpp"
 #include "output/summary.hpp"
+#include "render/scene_view.hpp"
+#include "render/snapshot_writer.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <optional>
 
 namespace millsim::cli {
 
@@ -22,6 +25,19 @@ int run_command(const RunOptions& options) {
   std::filesystem::create_directories(dir);
   std::filesystem::remove(dir / "summary.json"); // never leave a stale result beside new rows
   PowerCsv csv(dir / "power.csv", model.mass_scale);
+
+  std::optional<render::SnapshotWriter> snapshots;
+  TimedHook timed;
+  const render::SnapshotPlan plan{options.snapshot_times, options.snapshot_every,
+                                  options.colour_by == "size" ? render::ColourBy::size
+                                                              : render::ColourBy::speed};
+  if (!plan.empty()) {
+    snapshots.emplace(dir, plan, render::scene_view(scene, model, plan.colour_by),
+                      fmt::format("{:.3f} m mill, {:.0f} % filling, {:.1f} rpm",
+                                  scene.mill_diameter, 100.0 * scene.charge.filling,
+                                  scene.mill_rpm));
+    timed = {snapshots->first_time(), [&](const Engine& e) { return snapshots->write(e); }};
+  }
 
   fmt::print(stderr, "millsim: {} balls in a {:.3f} m mill at {:.1f} rpm; output in {}\n",
              model.balls, scene.mill_diameter, scene.mill_rpm, dir.string());
@@ -38,7 +54,8 @@ int run_command(const RunOptions& options) {
                                 running_kw = power_figures(so_far).dissipation.mean * kw;
                                 progress.revolution(r.index, r.measured,
                                                     revolution_power(r).dissipation * kw);
-                              }});
+                              },
+                              timed});
   } catch (const InstabilityError& e) {
     progress.finish();
     fmt::print(stderr,
@@ -53,6 +70,8 @@ int run_command(const RunOptions& options) {
                         summary_json(summary_table(scene, model, result.power, result.timing)));
   fmt::print("{}", summary_text(scene, model, result.power, result.timing));
   fmt::print("  wrote {}/summary.json and power.csv\n", dir.string());
+  if (snapshots)
+    fmt::print("  wrote {} frames to {}/snapshots/\n", snapshots->frames(), dir.string());
   return exit_ok;
 }
 

@@ -16,7 +16,11 @@ void check(Engine& engine) {
 } // namespace
 
 void run_mill(Engine& engine, const RunSchedule& s, const ProgressFn& progress,
-              const RevolutionFn& revolution) {
+              const RevolutionFn& revolution, const TimedHook& timed) {
+  double next_look = timed.call ? timed.first : std::numeric_limits<double>::infinity();
+  auto look = [&] {
+    if (engine.time() >= next_look) next_look = timed.call(engine);
+  };
   const double dt = engine.time_step();
   const auto settle_steps = static_cast<uint64_t>(std::llround(s.settle_time / dt));
   const double revolution_time = 2.0 * std::numbers::pi / s.mill_omega;
@@ -26,8 +30,10 @@ void run_mill(Engine& engine, const RunSchedule& s, const ProgressFn& progress,
   double overlap_ratio = 0.0;
 
   engine.set_mill_speed(0.0);
+  look();
   for (uint64_t k = 1; k <= settle_steps; ++k) {
     engine.step();
+    look();
     if (k % check_interval == 0) {
       check(engine);
       if (progress) progress({engine.time(), end_time, 0, false});
@@ -45,6 +51,7 @@ void run_mill(Engine& engine, const RunSchedule& s, const ProgressFn& progress,
     const double t_begin = engine.time();
     while (engine.steps() < end_step) {
       engine.step();
+      look();
       if (engine.steps() % check_interval == 0) {
         check(engine);
         overlap_ratio = std::max(overlap_ratio, engine.take_max_overlap_ratio());

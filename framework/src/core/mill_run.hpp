@@ -6,6 +6,7 @@
 #include "core/engine.hpp"
 
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -42,9 +43,18 @@ struct RunProgress {
 using ProgressFn = std::function<void(const RunProgress&)>;
 using RevolutionFn = std::function<void(const RevolutionRecord&)>;
 
-// Runs the schedule; calls `progress` every few thousand steps and `revolution` at the end
-// of each revolution. Throws InstabilityError when the state blows up.
+// A look at the engine's state at chosen simulated times (e.g. pictures): `call` runs after
+// the first step at or after `first` [s] and returns the time it wants next (infinity: no
+// more). Unused, it costs one comparison per step.
+struct TimedHook {
+  double first = std::numeric_limits<double>::infinity();
+  std::function<double(const Engine&)> call;
+};
+
+// Runs the schedule; calls `progress` every few thousand steps, `revolution` at the end of
+// each revolution and `timed` when its times come. Throws InstabilityError when the state
+// blows up.
 void run_mill(Engine& engine, const RunSchedule& schedule, const ProgressFn& progress,
-              const RevolutionFn& revolution);
+              const RevolutionFn& revolution, const TimedHook& timed = {});
 
 } // namespace millsim

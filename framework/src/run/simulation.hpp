@@ -14,6 +14,7 @@ namespace millsim {
 struct SimulationHooks {
   ProgressFn progress;     // every few thousand steps; may be empty
   RevolutionFn revolution; // after each revolution is recorded; may be empty
+  TimedHook timed;         // at chosen simulated times (pictures); may be empty
 };
 
 struct SimulationResult {

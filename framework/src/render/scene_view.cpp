@@ -1,0 +1,21 @@
+#include "render/scene_view.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+namespace millsim::render {
+
+MillView scene_view(const SceneSpec& scene, const MillModel& model, ColourBy colour_by) {
+  MillView view;
+  view.liner = model.setup.liner;
+  view.shell_radius = 0.5 * scene.mill_diameter;
+  view.colour_by = colour_by;
+  const double omega = 2.0 * std::numbers::pi * scene.mill_rpm / 60.0; // [rad/s]
+  view.speed_max = 2.0 * omega * view.shell_radius;
+  for (const auto& s : scene.charge.sizes)
+    view.diameters.push_back(s.diameter);
+  std::sort(view.diameters.rbegin(), view.diameters.rend());
+  return view;
+}
+
+} // namespace millsim::render
