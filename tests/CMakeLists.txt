@@ -10,6 +10,7 @@ add_executable(millsim_tests
   test_broad_phase.cpp
   test_liner.cpp
   test_geometries.cpp
+  test_profile.cpp
   test_scene.cpp
   test_mill.cpp
   test_cli.cpp

@@ -147,6 +147,14 @@ LinerProfile read_liner_profile(const std::filesystem::path& file, double shell_
   LinerProfile profile;
   profile.file = file;
   const size_t n = rows.size();
+  for (const Row& row : rows) {
+    const double r = std::hypot(row.x, row.y);
+    if (r > shell_radius * (1.0 + 1e-9))
+      throw SceneError({file.string(), row.line, 0}, key,
+                       fmt::format("the point is {:.6f} m from the axis, outside the shell radius "
+                                   "{:.6f} m",
+                                   r, shell_radius));
+  }
   for (size_t k = 0; k < n; ++k) {
     const Row& a = rows[k];
     profile.outline.push_back(piece(file, a, rows[(k + 1) % n]));
