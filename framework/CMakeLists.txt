@@ -16,6 +16,7 @@ add_library(millsim_core STATIC
   src/plugins/plugin_registry.cpp
   src/plugins/contact_model.cpp
   src/core/liner.cpp
+  src/core/outline_check.cpp
   src/core/cell_grid.cpp
   src/core/engine.cpp
   src/core/charge.cpp
@@ -23,6 +24,7 @@ add_library(millsim_core STATIC
   src/core/mill_run.cpp
   src/scene/scene_error.cpp
   src/scene/table_reader.cpp
+  src/scene/liner_profile.cpp
   src/scene/scene_reader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/standard_scene.cpp
   src/scene/mill_setup.cpp
@@ -39,6 +41,16 @@ target_link_libraries(millsim_core
   PUBLIC millsim::plugin_api Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS} millsim_warnings)
 
+# Pictures of the mill (Cairo), apart from the engine so that it never depends on them.
+add_library(millsim_render STATIC
+  src/render/colour_scale.cpp
+  src/render/picture_annotations.cpp
+  src/render/mill_picture.cpp
+  src/render/scene_view.cpp
+  src/render/snapshot_writer.cpp
+)
+target_link_libraries(millsim_render PUBLIC millsim_core PkgConfig::CAIRO PRIVATE millsim_warnings)
+
 # The command-line program.
 add_executable(millsim
   src/cli/main.cpp
@@ -47,7 +59,9 @@ add_executable(millsim
   src/cli/stop_signal.cpp
   src/cli/check_command.cpp
   src/cli/plugins_command.cpp
+  src/cli/render_command.cpp
 )
-target_link_libraries(millsim PRIVATE millsim_core CLI11::CLI11 millsim_warnings)
-add_dependencies(millsim linear_spring_dashpot rectangular_lifters)
+target_link_libraries(millsim PRIVATE millsim_core millsim_render CLI11::CLI11 millsim_warnings)
+add_dependencies(millsim linear_spring_dashpot rectangular_lifters trapezoidal_lifters
+                 triangular_lifters semicircular_lifters)
 install(TARGETS millsim RUNTIME DESTINATION bin)

@@ -5,6 +5,8 @@
 #include "output/atomic_file.hpp"
 #include "output/power_csv.hpp"
 #include "output/summary.hpp"
+#include "render/scene_view.hpp"
+#include "render/snapshot_writer.hpp"
 #include "run/checkpoint.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_reader.hpp"
@@ -13,6 +15,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace millsim::cli {
@@ -47,6 +50,19 @@ int run_command(const RunOptions& options) {
   std::filesystem::remove(dir / "summary.json"); // never leave a stale result beside new rows
   PowerCsv csv(dir / "power.csv", model.mass_scale);
 
+  std::optional<render::SnapshotWriter> snapshots;
+  TimedHook timed;
+  const render::SnapshotPlan plan{options.snapshot_times, options.snapshot_every,
+                                  options.colour_by == "size" ? render::ColourBy::size
+                                                              : render::ColourBy::speed};
+  if (!plan.empty()) {
+    snapshots.emplace(dir, plan, render::scene_view(scene, model, plan.colour_by),
+                      fmt::format("{:.3f} m mill, {:.0f} % filling, {:.1f} rpm",
+                                  scene.mill_diameter, 100.0 * scene.charge.filling,
+                                  scene.mill_rpm));
+    timed = {snapshots->first_time(), [&](const Engine& e) { return snapshots->write(e); }};
+  }
+
   fmt::print(stderr, "millsim: {} balls in a {:.3f} m mill at {:.1f} rpm; output in {}\n",
              model.balls, scene.mill_diameter, scene.mill_rpm, dir.string());
   Progress progress(stderr);
@@ -74,6 +90,7 @@ int run_command(const RunOptions& options) {
     write_file_atomically(checkpoint_file, bytes);
   };
   hooks.checkpoint_every = options.checkpoint_every;
+  hooks.timed = timed;
 
   install_stop_handlers();
   SimulationResult result;
@@ -105,6 +122,8 @@ int run_command(const RunOptions& options) {
   std::filesystem::remove(checkpoint_file);
   fmt::print("{}", summary_text(scene, model, result.power, result.timing));
   fmt::print("  wrote {}/summary.json and power.csv\n", dir.string());
+  if (snapshots)
+    fmt::print("  wrote {} frames to {}/snapshots/\n", snapshots->frames(), dir.string());
   return exit_ok;
 }
 

@@ -28,13 +28,20 @@ RunOutcome run_mill(Engine& engine, const RunSchedule& s, RunState& state,
     return settle_steps + static_cast<uint64_t>(std::llround(rev * revolution_time / dt));
   };
   auto stop_requested = [&] { return control.should_stop && control.should_stop(); };
+  double next_look =
+      control.timed.call ? control.timed.first : std::numeric_limits<double>::infinity();
+  auto look = [&] {
+    if (engine.time() >= next_look) next_look = control.timed.call(engine);
+  };
   auto report = [&](int revolutions_done, bool turning) {
     if (control.progress) control.progress({engine.time(), end_time, revolutions_done, turning});
   };
 
   if (engine.steps() < settle_steps) engine.set_mill_speed(0.0);
+  if (engine.steps() == 0) look();
   while (engine.steps() < settle_steps) {
     engine.step();
+    look();
     if (engine.steps() % check_interval == 0) {
       check(engine);
       report(0, false);
@@ -52,6 +59,7 @@ RunOutcome run_mill(Engine& engine, const RunSchedule& s, RunState& state,
     }
     while (engine.steps() < revolution_end(rev)) {
       engine.step();
+      look();
       if (engine.steps() % check_interval == 0) {
         check(engine);
         state.overlap_ratio = std::max(state.overlap_ratio, engine.take_max_overlap_ratio());

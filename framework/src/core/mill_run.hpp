@@ -7,6 +7,7 @@
 #include "core/engine.hpp"
 
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -49,11 +50,20 @@ struct RunProgress {
   bool turning;
 };
 
+// A look at the engine's state at chosen simulated times (e.g. pictures): `call` runs after
+// the first step at or after `first` [s] and returns the time it wants next (infinity: no
+// more). Unused, it costs one comparison per step.
+struct TimedHook {
+  double first = std::numeric_limits<double>::infinity();
+  std::function<double(const Engine&)> call;
+};
+
 struct RunControl {
   std::function<void(const RunProgress&)> progress;        // every few thousand steps
   std::function<void(const RevolutionRecord&)> revolution; // at the end of each revolution
   std::function<void(const RunState&)> revolution_state;   // after `revolution`, for checkpoints
   std::function<bool()> should_stop; // asked after every step; true stops the run there
+  TimedHook timed;
 };
 
 enum class RunOutcome { finished, stopped };

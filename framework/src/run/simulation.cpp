@@ -38,6 +38,7 @@ SimulationResult simulate(const SceneSpec& scene, const MillModel& model,
   control.progress = hooks.progress;
   control.revolution = hooks.revolution;
   control.should_stop = hooks.should_stop;
+  control.timed = hooks.timed;
   control.revolution_state = [&](const RunState& s) {
     if (static_cast<int>(s.revolutions.size()) % std::max(hooks.checkpoint_every, 1) == 0) save(s);
   };

@@ -18,6 +18,7 @@ struct SimulationHooks {
   std::function<void(const RunProgress&)> progress;        // may be empty
   std::function<void(const RevolutionRecord&)> revolution; // may be empty
   std::function<bool()> should_stop;                       // may be empty
+  TimedHook timed; // at chosen simulated times (pictures); may be empty
   // Called once, before running, with the revolutions a resumed run already has.
   std::function<void(const std::vector<RevolutionRecord>&)> resumed;
   // Called with an encoded checkpoint every `checkpoint_every` revolutions and when the run
