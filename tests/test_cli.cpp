@@ -139,6 +139,24 @@ TEST(Cli, RunWritesSummaryAndPowerTableIdenticallyRunToRun) {
   fs::remove_all(b);
 }
 
+bool is_png(const fs::path& file) {
+  const std::string bytes = read(file);
+  return bytes.size() > 1000 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+TEST(Cli, SnapshotsAndLinerPicturesArePngFiles) {
+  const fs::path dir = fresh_dir("pictures");
+  const Result run = millsim("run " + small_mill + " --snapshot 0.5,1.0 -o " + dir.string());
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_TRUE(is_png(dir / "snapshots" / "frame_0000.png"));
+  EXPECT_TRUE(is_png(dir / "snapshots" / "frame_0001.png"));
+  EXPECT_FALSE(fs::exists(dir / "snapshots" / "frame_0002.png"));
+  const Result render = millsim("render " + small_mill + " -o " + (dir / "liner.png").string());
+  ASSERT_EQ(render.code, 0) << render.output;
+  EXPECT_TRUE(is_png(dir / "liner.png"));
+  fs::remove_all(dir);
+}
+
 // SIGKILL at a random moment, then --resume: the final numbers equal an uninterrupted run.
 TEST(Cli, KilledRunResumesToTheUninterruptedNumbers) {
   const std::string scene = small_mill + " --set run.revolutions=4";
