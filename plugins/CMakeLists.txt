@@ -1,1 +1,2 @@
 millsim_add_plugin(linear_spring_dashpot linear_spring_dashpot/linear_spring_dashpot.cpp)
+millsim_add_plugin(hertz_mindlin hertz_mindlin/hertz_mindlin.cpp)

@@ -13,6 +13,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace millsim::test {
@@ -34,9 +35,31 @@ inline PluginHandle lifter_plugin() {
 }
 
 // The linear spring-dashpot law with normal stiffness k_n [N/m], shear stiffness k_t [N/m],
-// restitution e and friction coefficient mu.
-inline std::shared_ptr<const ContactModel> linear_law(double k_n, double k_t, double e, double mu) {
-  return std::make_shared<ContactModel>(linear_law_plugin(), std::vector<double>{k_n, k_t, e, mu});
+// restitution e, friction coefficient mu and rolling friction mu_r.
+inline std::shared_ptr<const ContactModel> linear_law(double k_n, double k_t, double e, double mu,
+                                                      double mu_r = 0.0) {
+  return std::make_shared<ContactModel>(linear_law_plugin(),
+                                        std::vector<double>{k_n, k_t, e, mu, mu_r});
+}
+
+// A law's parameters in declared order: its defaults with the named ones replaced.
+inline std::vector<double> law_values(const Plugin& law,
+                                      const std::vector<std::pair<std::string, double>>& set) {
+  std::vector<double> values;
+  for (const millsim_param_spec& spec : law.params()) {
+    double v = spec.default_value;
+    for (const auto& [name, value] : set)
+      if (name == spec.name) v = value;
+    values.push_back(v);
+  }
+  return values;
+}
+
+// Whether a law declares a parameter of this name.
+inline bool declares(const Plugin& law, const std::string& name) {
+  for (const millsim_param_spec& spec : law.params())
+    if (name == spec.name) return true;
+  return false;
 }
 
 // The outline of rectangular_lifters: {count, height, width, offset} on a shell of radius r.

@@ -6,6 +6,10 @@
 //             gamma_t = 2 zeta sqrt(k_t m_eff), |F_t| <= mu max(F_n, 0)
 // zeta = -ln e / sqrt(pi^2 + ln^2 e) makes the restitution of a normal impact exactly e.
 //
+// Rolling resistance (off by default): constant directional torque
+//             T = -mu_r max(F_n, 0) r_eff sign(omega_rel) (Ai et al., Powder Technol. 2011),
+//             see millsim/sdk_contact.hpp.
+//
 // Modelling choices a user should know:
 // - The normal force is not clamped at zero: near separation the dashpot may pull a little.
 //   That is what makes the realised restitution equal the requested one in closed form
@@ -16,7 +20,9 @@
 //   is friction slip. Otherwise the total shear force is capped at mu F_n by reducing the
 //   dashpot part. Both rules keep the spring from storing more energy than was put in, so
 //   loading, sliding and unloading never create energy.
+// - Work done against rolling resistance is booked as friction slip.
 #include <millsim/sdk.hpp>
+#include <millsim/sdk_contact.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +33,7 @@ namespace {
 
 struct LinearSpringDashpot {
   static constexpr const char* name = "linear_spring_dashpot";
-  static constexpr const char* version = "1.0.0";
+  static constexpr const char* version = "1.1.0";
   static constexpr const char* summary =
       "linear normal and shear springs with dashpots, Coulomb cap on the shear force";
   static constexpr const char* reference =
@@ -42,6 +48,9 @@ struct LinearSpringDashpot {
       {"restitution", "1", "coefficient of restitution of a normal impact", 0.5, 0.0, 1.0,
        MILLSIM_PARAM_MIN_EXCLUSIVE},
       {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},
+      {"rolling_friction", "1",
+       "rolling resistance mu_r: torque mu_r F_n r_eff against the relative spin (0: off)", 0.0,
+       0.0, millsim::sdk::unbounded, 0},
   };
 
   static constexpr millsim_history_spec history[] = {
@@ -53,6 +62,7 @@ struct LinearSpringDashpot {
     double k_t;  // [N/m]
     double zeta; // damping ratio [1]
     double mu;   // [1]
+    double mu_r; // [1]
   };
 
   static std::string prepare(const double* values, Prepared& p) {
@@ -61,6 +71,7 @@ struct LinearSpringDashpot {
     const double log_e = std::log(values[2]);
     p.zeta = -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
     p.mu = values[3];
+    p.mu_r = values[4];
     return {};
   }
 
@@ -72,28 +83,9 @@ struct LinearSpringDashpot {
     out.work_normal_damping = damping_n * c.overlap_rate * c.dt;
 
     const double f_max = p.mu * std::max(out.force_normal, 0.0);
-    const double xi_old = history[0];
-    const double xi_trial = xi_old + c.tangential_velocity * c.dt;
-    if (p.k_t * std::abs(xi_trial) > f_max) {
-      const double xi = std::copysign(f_max / p.k_t, xi_trial);
-      out.force_tangential = -p.k_t * xi;
-      // Work put in minus spring energy gained, written in a form that is never negative:
-      // k_t [a (b - a) + (xi_old - xi)^2 / 2] with a = |xi|, b = |xi_trial|.
-      const double a = std::abs(xi);
-      const double b = std::abs(xi_trial);
-      out.work_friction_slip = p.k_t * (a * (b - a) + 0.5 * (xi_old - xi) * (xi_old - xi));
-      history[0] = xi;
-      return;
-    }
-    const double spring = -p.k_t * xi_trial;
     const double gamma_t = 2.0 * p.zeta * std::sqrt(p.k_t * c.m_eff);
-    double damping_t = -gamma_t * c.tangential_velocity;
-    if (std::abs(spring + damping_t) > f_max) {
-      damping_t = std::copysign(f_max, spring + damping_t) - spring;
-    }
-    out.force_tangential = spring + damping_t;
-    out.work_tangential_damping = -damping_t * c.tangential_velocity * c.dt;
-    history[0] = xi_trial;
+    millsim::sdk::coulomb_spring_dashpot(p.k_t, gamma_t, f_max, c, history[0], out);
+    millsim::sdk::rolling_resistance(p.mu_r, c, out);
   }
 
   static void time_scales(const Prepared& p, double m_eff, double m_eff_tangential, double, double,

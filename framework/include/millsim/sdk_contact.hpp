@@ -1,0 +1,70 @@
+// Building blocks for contact laws written with millsim/sdk.hpp: the energy-safe Coulomb
+// tangential spring-dashpot and the constant directional torque model of rolling
+// resistance. Both write into a millsim::sdk::ContactOutput.
+#pragma once
+
+#include <millsim/sdk.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace millsim::sdk {
+
+// Tangential spring of stiffness k_t [N/m] on the shear displacement `xi` [m] (the law's
+// history, updated here) with a dashpot gamma_t [N s/m], capped at f_max = mu max(F_n, 0).
+//
+// Coulomb test on the spring force: when |k_t xi| would exceed f_max the contact slides, the
+// spring is cut back to hold exactly f_max and the dashpot is idle; the work lost is friction
+// slip. Otherwise the total shear force is capped at f_max by reducing the dashpot part. Both
+// rules keep the spring from storing more energy than was put in, so loading, sliding and
+// unloading never create energy.
+inline void coulomb_spring_dashpot(double k_t, double gamma_t, double f_max, const ContactInput& c,
+                                   double& xi, ContactOutput& out) {
+  const double xi_old = xi;
+  const double xi_trial = xi_old + c.tangential_velocity * c.dt;
+  if (k_t * std::abs(xi_trial) > f_max) {
+    xi = std::copysign(f_max / k_t, xi_trial);
+    out.force_tangential = -k_t * xi;
+    // Work put in minus spring energy gained, written in a form that is never negative:
+    // k_t [a (b - a) + (xi_old - xi)^2 / 2] with a = |xi|, b = |xi_trial|.
+    const double a = std::abs(xi);
+    const double b = std::abs(xi_trial);
+    out.work_friction_slip += k_t * (a * (b - a) + 0.5 * (xi_old - xi) * (xi_old - xi));
+    return;
+  }
+  const double spring = -k_t * xi_trial;
+  double damping_t = -gamma_t * c.tangential_velocity;
+  if (std::abs(spring + damping_t) > f_max) {
+    damping_t = std::copysign(f_max, spring + damping_t) - spring;
+  }
+  out.force_tangential = spring + damping_t;
+  out.work_tangential_damping += -damping_t * c.tangential_velocity * c.dt;
+  xi = xi_trial;
+}
+
+// Lower bound of I_eff / (m_eff r_eff^2) for the relative spin of a contact: I_eff =
+// 1 / (1/I_i + 1/I_j) >= kappa m_eff r_eff^2 for any two bodies with I = kappa m r^2 (and
+// equality for a wall contact), and kappa >= 0.4 for solid spheres and discs alike.
+inline constexpr double min_spin_inertia_factor = 0.4;
+
+// Constant directional torque model of rolling resistance (Ai, Chen, Rotter & Ooi, Powder
+// Technol. 206 (2011) 269-282, model A): T = -mu_r max(F_n, 0) r_eff sign(omega_rel).
+//
+// A constant torque would flip a slow spin in one step and then chatter about zero. So the
+// torque is capped at what stops the relative spin within this step, kappa m_eff r_eff^2
+// |omega_rel| / dt with the lower inertia bound above: the cap is never larger than what
+// the real inertia needs, so the spin can reach zero but never change sign because of it.
+// The work T omega_rel dt is dissipated; it is booked as friction slip (the ABI has no
+// rolling bucket).
+inline void rolling_resistance(double mu_r, const ContactInput& c, ContactOutput& out) {
+  const double spin = c.relative_spin;
+  if (mu_r <= 0.0 || spin == 0.0 || c.dt <= 0.0) return;
+  const double constant = mu_r * std::max(out.force_normal, 0.0) * c.r_eff;
+  const double stopping =
+      min_spin_inertia_factor * c.m_eff * c.r_eff * c.r_eff * std::abs(spin) / c.dt;
+  const double magnitude = std::min(constant, stopping);
+  out.torque_rolling = -std::copysign(magnitude, spin);
+  out.work_friction_slip += magnitude * std::abs(spin) * c.dt;
+}
+
+} // namespace millsim::sdk

@@ -1,0 +1,150 @@
+// Hertz-Mindlin contact law with viscoelastic damping and a Coulomb cap on the shear force.
+//
+// Normal (Hertz; damping of Tsuji, Tanaka & Ishida, Powder Technol. 71 (1992) 239-250):
+//   F_n = k_H delta^(3/2) + alpha sqrt(m_eff k_H) delta^(1/4) d(delta)/dt,
+//   k_H = 4/3 E* sqrt(R*),
+//   alpha = sqrt(5) (-ln e) / sqrt(pi^2 + ln^2 e)
+// With this alpha the restitution of a normal impact is e whatever the impact velocity
+// (Antypov & Elliott, EPL 94 (2011) 50004). Integrating the impact numerically reproduces e
+// to 1e-7 over e = 0.1 ... 0.9 (tests/test_hertz_mindlin.cpp), so no correction is applied.
+// Tangential (Mindlin, J. Appl. Mech. 16 (1949) 259-268, no-slip stiffness):
+//   k_t = 8 G* sqrt(R* delta), F_t = -k_t xi - gamma_t v_t, |F_t| <= mu max(F_n, 0),
+//   gamma_t = sqrt(2/3) alpha sqrt(m_eff k_t) (the normal damping ratio alpha / sqrt(6) of
+//   the tangential spring, as in the EDEM theory reference guide).
+// Rolling resistance (off by default): constant directional torque, millsim/sdk_contact.hpp.
+//
+// Materials: the parameters describe one material and both bodies are of it, so for
+// identical materials E* = E / (2 (1 - nu^2)) and G* = G / (2 (2 - nu)), G = E / (2 (1 + nu)).
+// This holds for ball-liner contacts too (the liner is of the balls' material unless
+// [contact.ball_liner] gives other values). For a liner of another material 2 with E_2,
+// nu_2, give the equivalent E = 2 (1 - nu^2) / ((1 - nu^2)/E + (1 - nu_2^2)/E_2) there.
+//
+// Modelling choices a user should know:
+// - The normal force is not clamped at zero: near separation the dashpot may pull a little,
+//   which is what makes the realised restitution exactly e.
+// - k_t changes with the overlap. The shear displacement xi is the history; at every step
+//   its spring energy k_t xi^2 / 2 may only go down through the change of k_t: while the
+//   contact loads, xi is scaled by k_t(old) / k_t(new) (the spring force is kept), while it
+//   unloads xi is kept (the force falls with k_t). The spring energy lost that way is
+//   Mindlin's micro-slip and is booked as friction slip. Then the Coulomb rule of the
+//   linear law applies (millsim/sdk_contact.hpp), so unloading never creates energy.
+// - Work done against rolling resistance is booked as friction slip.
+#include <millsim/sdk.hpp>
+#include <millsim/sdk_contact.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace {
+
+struct HertzMindlin {
+  static constexpr const char* name = "hertz_mindlin";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* summary =
+      "Hertz normal force with viscoelastic damping, Mindlin shear stiffness, Coulomb cap";
+  static constexpr const char* reference =
+      "Hertz (1882); Mindlin, J. Appl. Mech. 16 (1949) 259-268; Tsuji, Tanaka & Ishida, "
+      "Powder Technol. 71 (1992) 239-250; Antypov & Elliott, EPL 94 (2011) 50004";
+
+  static constexpr millsim_param_spec params[] = {
+      {"youngs_modulus", "Pa", "Young's modulus E of the material of both bodies", 2.0e11, 0.0,
+       millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"poisson_ratio", "1", "Poisson's ratio nu of the material", 0.3, -1.0, 0.5,
+       MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"restitution", "1", "coefficient of restitution of a normal impact", 0.5, 0.0, 1.0,
+       MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},
+      {"rolling_friction", "1",
+       "rolling resistance mu_r: torque mu_r F_n r_eff against the relative spin (0: off)", 0.0,
+       0.0, millsim::sdk::unbounded, 0},
+  };
+
+  static constexpr millsim_history_spec history[] = {
+      {"shear_displacement", "m", +1},
+      {"shear_stiffness", "N/m", +1}, // k_t of the last step, to tell loading from unloading
+  };
+
+  struct Prepared {
+    double e_star;  // effective Young's modulus E* [Pa]
+    double g_star;  // effective shear modulus G* [Pa]
+    double alpha;   // normal damping constant [1]
+    double alpha_t; // tangential damping constant [1]
+    double mu;      // [1]
+    double mu_r;    // [1]
+  };
+
+  static std::string prepare(const double* values, Prepared& p) {
+    const double e_modulus = values[0];
+    const double nu = values[1];
+    const double shear_modulus = e_modulus / (2.0 * (1.0 + nu));
+    p.e_star = e_modulus / (2.0 * (1.0 - nu * nu));
+    p.g_star = shear_modulus / (2.0 * (2.0 - nu));
+    const double log_e = std::log(values[2]);
+    p.alpha =
+        std::sqrt(5.0) * -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
+    p.alpha_t = std::sqrt(2.0 / 3.0) * p.alpha;
+    p.mu = values[3];
+    p.mu_r = values[4];
+    return {};
+  }
+
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+                    millsim::sdk::ContactOutput& out) noexcept {
+    const double delta = std::max(c.overlap, 0.0);
+    const double sqrt_delta = std::sqrt(delta);
+    const double k_h = 4.0 / 3.0 * p.e_star * std::sqrt(c.r_eff); // [N/m^1.5]
+    const double damping_n =
+        p.alpha * std::sqrt(c.m_eff * k_h) * std::sqrt(sqrt_delta) * c.overlap_rate;
+    out.force_normal = k_h * delta * sqrt_delta + damping_n;
+    out.work_normal_damping = damping_n * c.overlap_rate * c.dt;
+
+    const double k_t = 8.0 * p.g_star * std::sqrt(c.r_eff * delta);
+    double& xi = history[0];
+    double& k_t_old = history[1];
+    if (k_t_old > k_t) {
+      // Unloading: xi is kept and the spring force falls with k_t.
+      out.work_friction_slip += 0.5 * (k_t_old - k_t) * xi * xi;
+    } else if (k_t_old > 0.0) {
+      // Loading: the spring force is kept, the displacement that holds it shrinks.
+      const double xi_new = xi * k_t_old / k_t;
+      out.work_friction_slip += 0.5 * (k_t_old * xi * xi - k_t * xi_new * xi_new);
+      xi = xi_new;
+    }
+    k_t_old = k_t;
+    const double f_max = p.mu * std::max(out.force_normal, 0.0);
+    if (k_t > 0.0) {
+      const double gamma_t = p.alpha_t * std::sqrt(c.m_eff * k_t);
+      millsim::sdk::coulomb_spring_dashpot(k_t, gamma_t, f_max, c, xi, out);
+    } else {
+      xi = 0.0; // no overlap: the spring is gone (its energy was booked above)
+    }
+    millsim::sdk::rolling_resistance(p.mu_r, c, out);
+  }
+
+  // Elastic Hertz impact at v: largest overlap delta_max = (5 m v^2 / (4 k_H))^(2/5) and
+  // duration 2 (delta_max / v) int_0^1 dx / sqrt(1 - x^(5/2)) = 2.868 (m^2 / (R E*^2 v))^(1/5).
+  // The damped contact lasts longer, so this is the conservative figure. The critical step
+  // comes from the stiffest state, the tangent stiffnesses at delta_max, with the damping
+  // ratio alpha / sqrt(6) that this damping has at any overlap.
+  static void time_scales(const Prepared& p, double m_eff, double m_eff_tangential, double r_eff,
+                          double impact_velocity, double& contact_time,
+                          double& critical_time_step) {
+    const double k_h = 4.0 / 3.0 * p.e_star * std::sqrt(r_eff);
+    const double v = impact_velocity;
+    const double delta_max = std::pow(5.0 * m_eff * v * v / (4.0 * k_h), 0.4);
+    const double integral =
+        std::sqrt(std::numbers::pi) * std::tgamma(1.4) / std::tgamma(0.9); // int_0^1 above
+    contact_time = 2.0 * integral * delta_max / v;
+    const double k_n = 1.5 * k_h * std::sqrt(delta_max);
+    const double k_t = 8.0 * p.g_star * std::sqrt(r_eff * delta_max);
+    const double omega = std::max(std::sqrt(k_n / m_eff), std::sqrt(k_t / m_eff_tangential));
+    const double zeta = p.alpha / std::sqrt(6.0);
+    critical_time_step = 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / omega;
+  }
+};
+
+} // namespace
+
+MILLSIM_CONTACT_LAW(HertzMindlin)
