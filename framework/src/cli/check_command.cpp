@@ -14,9 +14,11 @@ int check_command(const std::string& file, const std::vector<std::string>& overr
   const MillModel model = build_mill(scene);
   std::cout << "# " << scene.source << ": valid. Resolved scene (defaults filled in):\n"
             << scene.resolved << "\n\n";
-  fmt::print("# liner: {} ({}), contact law: {} ({})\n", scene.liner.plugin->name(),
-             scene.liner.plugin->path().string(), scene.contact.plugin->name(),
-             scene.contact.plugin->path().string());
+  fmt::print("# liner: {} ({})\n# ball-ball law: {} ({})\n# ball-liner law: {} ({})\n",
+             scene.liner.plugin->name(), scene.liner.plugin->path().string(),
+             scene.contact.plugin->name(), scene.contact.plugin->path().string(),
+             scene.ball_liner_contact.plugin->name(),
+             scene.ball_liner_contact.plugin->path().string());
   fmt::print("# {} balls, slice mass {:.3f} kg, mill charge {:.1f} kg\n", model.balls,
              model.slice_mass, model.mill_mass);
   fmt::print("# time step {:.3g} s: critical {:.3g} s, recommended <= {:.3g} s "

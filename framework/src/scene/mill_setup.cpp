@@ -19,10 +19,36 @@ double inertia_factor(Inertia inertia) {
   return inertia == Inertia::disc ? 0.5 : 0.4;
 }
 
+ContactModel make_model(const SceneSpec& scene, const PluginChoice& law, const char* table) {
+  try {
+    return ContactModel(law.plugin, law.values);
+  } catch (const PluginError& e) {
+    const std::string key = std::string(table) + ".law";
+    throw SceneError(scene.place(key), key, e.what());
+  }
+}
+
+// A law's time scales for one pair class; a law that reports nonsense is refused.
+TimeScales checked_time_scales(const SceneSpec& scene, const ContactModel& law, const char* table,
+                               double m_eff, double m_eff_tangential, double r_eff, double v) {
+  const TimeScales t = law.time_scales(m_eff, m_eff_tangential, r_eff, v);
+  if (!(t.contact_time > 0.0) || !(t.critical_time_step > 0.0) || !std::isfinite(t.contact_time) ||
+      !std::isfinite(t.critical_time_step)) {
+    const std::string key = std::string(table) + ".law";
+    std::ostringstream msg;
+    msg << law.plugin().path().string() << ": time_scales() gave the contact time "
+        << t.contact_time << " s and critical step " << t.critical_time_step
+        << " s, not positive finite numbers; fix the law's time_scales()";
+    throw SceneError(scene.place(key), key, msg.str());
+  }
+  return t;
+}
+
 } // namespace
 
 TimeStepAdvice time_step_advice(const SceneSpec& scene) {
-  const ContactModel law(scene.contact.plugin, scene.contact.values);
+  const ContactModel ball_ball = make_model(scene, scene.contact, "contact");
+  const ContactModel ball_liner = make_model(scene, scene.ball_liner_contact, "contact.ball_liner");
   double d_min = scene.charge.sizes.front().diameter;
   for (const auto& s : scene.charge.sizes)
     d_min = std::min(d_min, s.diameter);
@@ -32,8 +58,10 @@ TimeStepAdvice time_step_advice(const SceneSpec& scene) {
   // Tangential mode: 1/m_t = sum over bodies of 1/m + r^2/I = (1 + 1/kappa)/m per ball.
   const double tangential = kappa / (1.0 + kappa);
   const double v = std::sqrt(2.0 * standard_gravity * scene.mill_diameter);
-  const TimeScales pair = law.time_scales(0.5 * m, 0.5 * m * tangential, 0.5 * r, v);
-  const TimeScales wall = law.time_scales(m, m * tangential, r, v);
+  const TimeScales pair =
+      checked_time_scales(scene, ball_ball, "contact", 0.5 * m, 0.5 * m * tangential, 0.5 * r, v);
+  const TimeScales wall =
+      checked_time_scales(scene, ball_liner, "contact.ball_liner", m, m * tangential, r, v);
   TimeStepAdvice a{};
   a.shortest_contact_time = std::min(pair.contact_time, wall.contact_time);
   a.critical = std::min(pair.critical_time_step, wall.critical_time_step);
@@ -77,9 +105,10 @@ MillModel build_mill(const SceneSpec& scene) {
   } catch (const std::runtime_error& e) {
     throw SceneError(scene.place("charge.filling"), "charge.filling", e.what());
   }
-  auto law = std::make_shared<const ContactModel>(scene.contact.plugin, scene.contact.values);
-  model.setup.ball_ball = law;
-  model.setup.ball_liner = law;
+  model.setup.ball_ball =
+      std::make_shared<const ContactModel>(make_model(scene, scene.contact, "contact"));
+  model.setup.ball_liner = std::make_shared<const ContactModel>(
+      make_model(scene, scene.ball_liner_contact, "contact.ball_liner"));
   model.setup.time_step = scene.time_step;
   model.setup.gravity = {0.0, -standard_gravity};
 

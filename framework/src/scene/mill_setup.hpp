@@ -17,8 +17,9 @@ struct TimeStepAdvice {
   static constexpr double steps_per_contact = 30.0;
 };
 
-// Time scales of the scene's law for its lightest ball against another (ball-ball) and
-// against the liner, at the speed of a ball falling across the mill, sqrt(2 g D).
+// Time scales of the scene's ball-ball law for its lightest ball against another and of its
+// ball-liner law for that ball against the liner, at the speed of a ball falling across the
+// mill, sqrt(2 g D).
 TimeStepAdvice time_step_advice(const SceneSpec& scene);
 
 struct MillModel {

@@ -31,8 +31,9 @@ struct SceneSpec {
 
   PluginChoice liner;
   ChargeRecipe charge;
-  double porosity; // bed porosity of the real mill, for its ball mass [1]
-  PluginChoice contact;
+  double porosity;                 // bed porosity of the real mill, for its ball mass [1]
+  PluginChoice contact;            // ball-ball contacts: [contact]
+  PluginChoice ball_liner_contact; // ball-liner contacts: [contact.ball_liner] over [contact]
 
   double time_step;       // [s]
   int revolutions;        // measured

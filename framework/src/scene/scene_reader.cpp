@@ -44,6 +44,27 @@ Bounds bounds_of(const millsim_param_spec& spec) {
           (spec.flags & MILLSIM_PARAM_MAX_EXCLUSIVE) != 0};
 }
 
+// One declared parameter of a plugin, read from `table` and checked against its spec.
+double read_param(TableReader& table, const millsim_param_spec& spec) {
+  const bool required = (spec.flags & MILLSIM_PARAM_REQUIRED) != 0;
+  const auto fallback = required ? std::nullopt : std::optional<double>(spec.default_value);
+  if (spec.flags & MILLSIM_PARAM_INTEGER) {
+    return static_cast<double>(table.integer(
+        spec.name, fallback ? std::optional<int64_t>(std::llround(*fallback)) : std::nullopt,
+        bounds_of(spec)));
+  }
+  return table.number(spec.name, fallback, bounds_of(spec), spec.unit);
+}
+
+PluginHandle load_plugin(TableReader& table, std::string_view selector, const std::string& name,
+                         int32_t kind, PluginRegistry& registry) {
+  try {
+    return registry.load(name, kind);
+  } catch (const PluginError& e) {
+    throw SceneError(table.place(selector), table.qualified(selector), e.what());
+  }
+}
+
 // Reads `selector` (e.g. contact.law) and then the plugin's declared parameters from the
 // same table.
 PluginChoice read_plugin(TableReader& table, std::string_view selector,
@@ -51,24 +72,30 @@ PluginChoice read_plugin(TableReader& table, std::string_view selector,
                          PluginRegistry& registry) {
   const std::string name = table.text(selector, std::move(fallback));
   PluginChoice choice;
-  try {
-    choice.plugin = registry.load(name, kind);
-  } catch (const PluginError& e) {
-    throw SceneError(table.place(selector), table.qualified(selector), e.what());
-  }
+  choice.plugin = load_plugin(table, selector, name, kind, registry);
+  for (const millsim_param_spec& spec : choice.plugin->params())
+    choice.values.push_back(read_param(table, spec));
+  return choice;
+}
+
+// The law of ball-liner contacts: [contact.ball_liner] overrides [contact] key by key. Its
+// `law` defaults to the ball-ball one; a parameter it does not give is taken from [contact]
+// when that table has a key of the same name (also when the laws differ), else from the
+// law's default. Every effective value is recorded under contact.ball_liner.
+PluginChoice read_ball_liner(TableReader& contact, TableReader& ball_liner,
+                             const PluginChoice& ball_ball, PluginRegistry& registry) {
+  const std::string name = ball_liner.text("law", std::string(ball_ball.plugin->name()));
+  PluginChoice choice;
+  choice.plugin = load_plugin(ball_liner, "law", name, MILLSIM_KIND_CONTACT_LAW, registry);
   for (const millsim_param_spec& spec : choice.plugin->params()) {
-    const bool required = (spec.flags & MILLSIM_PARAM_REQUIRED) != 0;
-    const auto fallback_value = required ? std::nullopt : std::optional<double>(spec.default_value);
-    double v = 0.0;
-    if (spec.flags & MILLSIM_PARAM_INTEGER) {
-      v = static_cast<double>(table.integer(
-          spec.name,
-          fallback_value ? std::optional<int64_t>(std::llround(*fallback_value)) : std::nullopt,
-          bounds_of(spec)));
+    if (!ball_liner.has(spec.name) && contact.has(spec.name)) {
+      const double v = read_param(contact, spec);
+      ball_liner.known(spec.name);
+      ball_liner.resolve(spec.name, v, contact.place(spec.name));
+      choice.values.push_back(v);
     } else {
-      v = table.number(spec.name, fallback_value, bounds_of(spec), spec.unit);
+      choice.values.push_back(read_param(ball_liner, spec));
     }
-    choice.values.push_back(v);
   }
   return choice;
 }
@@ -240,10 +267,20 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
   }
   charge.reject_unknown();
 
-  TableReader contact(sub_table(scene, "contact", source), "contact", source, section("contact"),
-                      s.places);
+  toml::table& contact_out = section("contact");
+  const toml::table* contact_in = sub_table(scene, "contact", source);
+  TableReader contact(contact_in, "contact", source, contact_out, s.places);
   s.contact =
       read_plugin(contact, "law", "linear_spring_dashpot", MILLSIM_KIND_CONTACT_LAW, registry);
+  const toml::node* ball_liner_in = contact.node("ball_liner");
+  if (ball_liner_in != nullptr && !ball_liner_in->is_table())
+    throw SceneError(place_of(*ball_liner_in, source), "contact.ball_liner",
+                     "expected a table [contact.ball_liner]");
+  TableReader ball_liner(
+      ball_liner_in ? ball_liner_in->as_table() : nullptr, "contact.ball_liner", source,
+      *contact_out.insert("ball_liner", toml::table{}).first->second.as_table(), s.places);
+  s.ball_liner_contact = read_ball_liner(contact, ball_liner, s.contact, registry);
+  ball_liner.reject_unknown();
   contact.reject_unknown();
 
   TableReader run(sub_table(scene, "run", source), "run", source, section("run"), s.places);

@@ -39,12 +39,19 @@ public:
   std::string text(std::string_view key, std::optional<std::string> fallback,
                    const std::vector<std::string>& allowed = {});
   bool has(std::string_view key) const;
+  // Marks `key` as valid in this table without reading it here (its value came from another
+  // table), so that it counts for reject_unknown()'s suggestions.
+  void known(std::string_view key) { read_.emplace(key); }
   // The raw node (marked as read), or null.
   const toml::node* node(std::string_view key);
   // Records a value computed from this table's keys in the resolved scene.
   template <class T> void resolve(std::string_view key, T value) {
+    resolve(key, std::move(value), place(key));
+  }
+  // The same for a value that was given elsewhere, at `where`.
+  template <class T> void resolve(std::string_view key, T value, const SourcePlace& where) {
     resolved_.insert_or_assign(key, std::move(value));
-    places_[qualified(key)] = place(key);
+    places_[qualified(key)] = where;
   }
 
   // Throws for the first key that was never read, suggesting the closest valid one.
