@@ -23,7 +23,8 @@ CellGrid::CellGrid(double half_extent, double cell_size)
 
 int CellGrid::cell_coordinate(double v) const {
   const double c = std::floor((v - origin_) * inv_cell_);
-  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(cells_per_side_ - 1)));
+  if (!(c >= 0.0)) return 0; // also NaN, from a blown-up state that instability() reports
+  return static_cast<int>(std::min(c, static_cast<double>(cells_per_side_ - 1)));
 }
 
 void CellGrid::overlapping_pairs(const double* x, const double* y, const double* radius, size_t n,

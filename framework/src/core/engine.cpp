@@ -136,6 +136,7 @@ void Engine::ball_ball_forces(double elapsed) {
   if (n > 0) ball_ball_->evaluate(view);
 
   auto& ledger = ledger_.dissipated[ball_ball];
+  double output_sum = 0.0; // non-finite when any output is
   for (size_t c = 0; c < n; ++c) {
     const uint32_t i = pairs_[c].i;
     const uint32_t j = pairs_[c].j;
@@ -154,7 +155,10 @@ void Engine::ball_ball_forces(double elapsed) {
     ledger[normal_damping] += batch.work_normal_damping[c];
     ledger[tangential_damping] += batch.work_tangential_damping[c];
     ledger[friction_slip] += batch.work_friction_slip[c];
+    output_sum += fn + ft + batch.torque_rolling[c] + batch.work_normal_damping[c] +
+                  batch.work_tangential_damping[c] + batch.work_friction_slip[c];
   }
+  check_law_output(output_sum, *ball_ball_, "ball-ball");
   std::swap(previous_pairs_, pairs_);
   previous_pair_history_.swap(batch.history);
 }
@@ -224,6 +228,7 @@ void Engine::ball_liner_forces(double elapsed) {
   if (n > 0) ball_liner_->evaluate(view);
 
   double liner_torque = 0.0; // torque of the liner's forces on the charge about the axis
+  double output_sum = 0.0;   // non-finite when any output is
   for (size_t c = 0; c < n; ++c) {
     const WallContact& w = walls_[c];
     const double fn = batch.force_normal[c];
@@ -239,10 +244,23 @@ void Engine::ball_liner_forces(double elapsed) {
     ledger[normal_damping] += batch.work_normal_damping[c];
     ledger[tangential_damping] += batch.work_tangential_damping[c];
     ledger[friction_slip] += batch.work_friction_slip[c];
+    output_sum += fn + ft + batch.torque_rolling[c] + batch.work_normal_damping[c] +
+                  batch.work_tangential_damping[c] + batch.work_friction_slip[c];
   }
+  check_law_output(output_sum, *ball_liner_, "ball-liner");
   ledger_.liner_work += mill_omega_ * liner_torque * elapsed;
   std::swap(previous_walls_, walls_);
   previous_wall_history_.swap(batch.history);
+}
+
+void Engine::check_law_output(double output_sum, const ContactModel& law,
+                              const char* pair_class) const {
+  if (std::isfinite(output_sum)) return;
+  std::ostringstream why;
+  why << "the contact law '" << law.plugin().name() << "' (" << law.plugin().path().string()
+      << ") returned a non-finite force, torque or work for a " << pair_class
+      << " contact at t = " << time_ << " s; the law is broken, fix its force()";
+  throw InstabilityError(why.str());
 }
 
 double Engine::kinetic_energy() const {

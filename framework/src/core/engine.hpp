@@ -11,10 +11,17 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace millsim {
+
+// The state blew up or a plugin produced non-finite numbers: the run cannot go on.
+class InstabilityError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
 
 struct EngineSetup {
   Balls balls;
@@ -46,6 +53,8 @@ public:
   double mill_speed() const { return mill_omega_; }
 
   // Velocity Verlet (kick-drift-kick); contact damping sees the half-step velocities.
+  // Throws InstabilityError as soon as a contact law returns a non-finite value, before it
+  // reaches the state (the constructor, which computes the first forces, too).
   void step();
 
   double time() const { return time_; }
@@ -73,6 +82,8 @@ private:
   void ball_ball_forces(double elapsed);
   void ball_liner_forces(double elapsed);
   void kick(double half_dt);
+  // Throws InstabilityError when a batch's outputs summed to a non-finite number.
+  void check_law_output(double output_sum, const ContactModel& law, const char* pair_class) const;
 
   Balls balls_;
   Eigen::ArrayXd fx_, fy_, torque_;

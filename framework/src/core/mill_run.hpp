@@ -6,15 +6,9 @@
 #include "core/engine.hpp"
 
 #include <functional>
-#include <stdexcept>
 #include <vector>
 
 namespace millsim {
-
-class InstabilityError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
 
 struct RunSchedule {
   double settle_time;     // with the mill standing [s]

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <set>
+#include <map>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -171,7 +171,7 @@ PluginHandle PluginRegistry::load(std::string_view name, int32_t kind) {
 
 std::vector<PluginHandle> PluginRegistry::discover(std::vector<std::string>& problems) {
   std::vector<PluginHandle> found;
-  std::set<std::string> names;
+  std::map<std::string, fs::path> names; // registered name -> the file that won it
   for (const auto& dir : search_path_) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
@@ -180,10 +180,19 @@ std::vector<PluginHandle> PluginRegistry::discover(std::vector<std::string>& pro
       if (entry.path().extension() == plugin_suffix) files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     for (const auto& file : files) {
-      if (names.count(file.stem().string())) continue;
+      if (const auto it = names.find(file.stem().string()); it != names.end()) {
+        const fs::path canonical = fs::weakly_canonical(file);
+        if (canonical != it->second) {
+          problems.push_back(canonical.string() + ": a plugin named '" + it->first +
+                             "' was already found earlier on the search path, in " +
+                             it->second.string() +
+                             ", which wins; rename one of them or remove it from the path");
+        }
+        continue;
+      }
       try {
         PluginHandle p = open(file);
-        names.insert(std::string(p->name()));
+        names.emplace(std::string(p->name()), p->path());
         found.push_back(p);
       } catch (const PluginError& e) {
         problems.emplace_back(e.what());

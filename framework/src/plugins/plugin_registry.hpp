@@ -62,7 +62,8 @@ public:
   PluginHandle load(std::string_view name, int32_t kind);
 
   // Every plugin on the search path (first one of each name wins); problems with other
-  // libraries are appended to `problems`.
+  // libraries, and every later library with a name already found, are appended to
+  // `problems`.
   std::vector<PluginHandle> discover(std::vector<std::string>& problems);
 
   const std::vector<std::filesystem::path>& search_path() const { return search_path_; }
