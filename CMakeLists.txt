@@ -35,6 +35,20 @@ add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(geometries)
 
+# The CMake package for out-of-tree plugins: lib/cmake/millsim/.
+include(CMakePackageConfigHelpers)
+file(STRINGS framework/include/millsim/plugin_api.h abi_line REGEX "#define MILLSIM_ABI_MAJOR")
+string(REGEX MATCH "[0-9]+" MILLSIM_ABI_MAJOR "${abi_line}")
+set(MILLSIM_CMAKE_DIR lib/cmake/millsim)
+install(EXPORT millsimTargets NAMESPACE millsim:: DESTINATION ${MILLSIM_CMAKE_DIR})
+configure_package_config_file(cmake/millsimConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/millsimConfig.cmake INSTALL_DESTINATION ${MILLSIM_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/millsimConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/millsimConfig.cmake
+  ${PROJECT_BINARY_DIR}/millsimConfigVersion.cmake cmake/MillsimPlugin.cmake
+  DESTINATION ${MILLSIM_CMAKE_DIR})
+
 if(MILLSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

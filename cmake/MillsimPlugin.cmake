@@ -1,9 +1,19 @@
-# millsim_add_plugin(NAME SOURCES...): a contact law or geometry plugin NAME.so in the
-# directory where the millsim CLI looks for plugins. NAME must equal the name the plugin
-# registers (the file stem is its identity).
+# millsim_add_plugin(NAME SOURCES...): a contact law or geometry plugin NAME.so. NAME must
+# equal the name the plugin registers (the file stem is its identity).
+#
+# Used in the millsim tree and installed with millsim's CMake package for plugins built out of
+# tree (find_package(millsim)). The library lands in MILLSIM_PLUGIN_OUTPUT_DIR, which the
+# millsim tree sets to the directory the CLI searches; out of tree it defaults to
+# ${CMAKE_BINARY_DIR}/plugins, a directory to name in [plugins] paths or MILLSIM_PLUGIN_PATH.
 function(millsim_add_plugin name)
+  if(NOT DEFINED MILLSIM_PLUGIN_OUTPUT_DIR)
+    set(MILLSIM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
+  endif()
   add_library(${name} MODULE ${ARGN})
-  target_link_libraries(${name} PRIVATE millsim::plugin_api millsim_warnings)
+  target_link_libraries(${name} PRIVATE millsim::plugin_api)
+  if(TARGET millsim_warnings)
+    target_link_libraries(${name} PRIVATE millsim_warnings)
+  endif()
   set_target_properties(${name} PROPERTIES
     PREFIX ""
     CXX_VISIBILITY_PRESET hidden

@@ -4,6 +4,8 @@ add_library(millsim::plugin_api ALIAS millsim_plugin_api)
 target_include_directories(millsim_plugin_api INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_features(millsim_plugin_api INTERFACE cxx_std_20)
+set_target_properties(millsim_plugin_api PROPERTIES EXPORT_NAME plugin_api)
+install(TARGETS millsim_plugin_api EXPORT millsimTargets)
 install(DIRECTORY include/millsim DESTINATION include)
 
 file(READ ${PROJECT_SOURCE_DIR}/examples/scenes/standard.toml MILLSIM_STANDARD_SCENE)
@@ -46,5 +48,5 @@ add_executable(millsim
   src/cli/plugins_command.cpp
 )
 target_link_libraries(millsim PRIVATE millsim_core CLI11::CLI11 millsim_warnings)
-add_dependencies(millsim linear_spring_dashpot rectangular_lifters)
+add_dependencies(millsim linear_spring_dashpot hertz_mindlin rectangular_lifters)
 install(TARGETS millsim RUNTIME DESTINATION bin)

@@ -1,0 +1,106 @@
+// linear_cohesion: the linear spring-dashpot law plus a constant cohesion force, a template
+// for writing a contact law of one's own (see docs/writing-a-contact-law.md).
+//
+// Normal:     F_n = k_n delta_n + gamma_n d(delta_n)/dt - f_c   while the bodies overlap,
+//             gamma_n = 2 zeta sqrt(k_n m_eff), zeta = -ln e / sqrt(pi^2 + ln^2 e)
+// Tangential: F_t = -k_t xi - gamma_t v_t, |F_t| <= mu max(k_n delta_n + gamma_n d(delta_n)/dt, 0)
+// The cohesion force f_c pulls the bodies together as long as they overlap (a simple model of
+// a liquid bridge or of van der Waals attraction, e.g. Seville, Willett & Knight, Powder
+// Technol. 113 (2000) 261-268). With f_c = 0 this is the linear law of Cundall & Strack (1979).
+// Friction acts on the repulsive part of the normal force only.
+
+// The SDK: sdk.hpp turns the struct below into a plugin; sdk_contact.hpp has the energy-safe
+// Coulomb spring and rolling resistance as building blocks.
+#include <millsim/sdk.hpp>
+#include <millsim/sdk_contact.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace {
+
+struct LinearCohesion {
+  // Identity: `name` must equal the library's file stem and the scene's `contact.law`.
+  static constexpr const char* name = "linear_cohesion";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* summary = "linear spring-dashpot with a constant cohesion force";
+  static constexpr const char* reference =
+      "Cundall & Strack, Geotechnique 29(1) 47-65 (1979); Seville, Willett & Knight, Powder "
+      "Technol. 113 (2000) 261-268";
+
+  // The scene keys the law reads under [contact], in this order: name, SI unit, one-line doc,
+  // default, lower and upper bound, flags. millsim validates the scene against these before
+  // the law sees a value, and `millsim plugins` lists them.
+  static constexpr millsim_param_spec params[] = {
+      {"normal_stiffness", "N/m", "normal spring constant k_n", 4.0e5, 0.0, millsim::sdk::unbounded,
+       MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"shear_stiffness", "N/m", "shear spring constant k_t", 3.0e5, 0.0, millsim::sdk::unbounded,
+       MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"restitution", "1", "coefficient of restitution of a normal impact without cohesion", 0.5,
+       0.0, 1.0, MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},
+      {"cohesion_force", "N", "constant attraction f_c while the bodies overlap", 0.0, 0.0,
+       millsim::sdk::unbounded, 0},
+  };
+
+  // Per-contact memory: one double per slot, zero when a contact is born. Parity says how a
+  // slot changes when i and j swap (+1: it does not).
+  static constexpr millsim_history_spec history[] = {
+      {"shear_displacement", "m", +1},
+  };
+
+  // Constants of one material pair, derived once by prepare(): a plain struct of doubles.
+  struct Prepared {
+    double k_n;  // [N/m]
+    double k_t;  // [N/m]
+    double zeta; // damping ratio [1]
+    double mu;   // [1]
+    double f_c;  // [N]
+  };
+
+  // `values` are the parameters in the order of `params`, already checked against their
+  // bounds. Return an error message to refuse a combination, or "" to accept.
+  static std::string prepare(const double* values, Prepared& p) {
+    p.k_n = values[0];
+    p.k_t = values[1];
+    const double log_e = std::log(values[2]);
+    p.zeta = -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
+    p.mu = values[3];
+    p.f_c = values[4];
+    return {};
+  }
+
+  // One contact: inputs in `c` (overlap, rates, r_eff, m_eff, dt; see millsim/plugin_api.h
+  // for the sign conventions), history in/out, forces and dissipated work out. Called for
+  // every contact of a batch; must not throw.
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+                    millsim::sdk::ContactOutput& out) noexcept {
+    const double gamma_n = 2.0 * p.zeta * std::sqrt(p.k_n * c.m_eff);
+    const double damping_n = gamma_n * c.overlap_rate;
+    const double repulsion = p.k_n * c.overlap + damping_n;
+    out.force_normal = repulsion - p.f_c;
+    out.work_normal_damping = damping_n * c.overlap_rate * c.dt; // the dashpot's work [J]
+
+    const double f_max = p.mu * std::max(repulsion, 0.0);
+    const double gamma_t = 2.0 * p.zeta * std::sqrt(p.k_t * c.m_eff);
+    millsim::sdk::coulomb_spring_dashpot(p.k_t, gamma_t, f_max, c, history[0], out);
+  }
+
+  // For a head-on impact: contact duration and the largest stable time step, which millsim
+  // uses to refuse unstable scenes and to recommend a step. Cohesion does not change them.
+  static void time_scales(const Prepared& p, double m_eff, double m_eff_tangential, double, double,
+                          double& contact_time, double& critical_time_step) {
+    const double omega_n = std::sqrt(p.k_n / m_eff);
+    const double omega_t = std::sqrt(p.k_t / m_eff_tangential);
+    contact_time = std::numbers::pi / (omega_n * std::sqrt(1.0 - p.zeta * p.zeta));
+    const double damped_factor = std::sqrt(1.0 + p.zeta * p.zeta) - p.zeta;
+    critical_time_step = 2.0 * damped_factor / std::max(omega_n, omega_t);
+  }
+};
+
+} // namespace
+
+// Exports millsim_get_manifest(), the one symbol millsim looks for.
+MILLSIM_CONTACT_LAW(LinearCohesion)
