@@ -1,22 +1,37 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+add_subdirectory(broken_plugins)
+
 # Physics and geometry of the engine, the built-in contact law and liner geometry; scene
 # reading; the mill as a whole; the command line. Plugins are loaded from the directory the
 # build writes them to, the CLI is run as built.
 add_executable(millsim_tests
   test_linear_law.cpp
+  test_contact_laws.cpp
+  test_hertz_mindlin.cpp
+  test_rolling_resistance.cpp
+  test_broken_plugins.cpp
   test_energy.cpp
   test_broad_phase.cpp
   test_liner.cpp
   test_scene.cpp
+  test_scene_pairs.cpp
   test_mill.cpp
   test_cli.cpp
 )
 target_link_libraries(millsim_tests PRIVATE millsim_core GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
+  MILLSIM_BROKEN_PLUGIN_DIR="${MILLSIM_BROKEN_PLUGIN_DIR}"
   MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MILLSIM_CLI="$<TARGET_FILE:millsim>")
-add_dependencies(millsim_tests millsim linear_spring_dashpot rectangular_lifters)
+add_dependencies(millsim_tests millsim linear_spring_dashpot hertz_mindlin rectangular_lifters
+                 ${MILLSIM_BROKEN_PLUGIN_TARGETS})
 gtest_discover_tests(millsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The SDK: install, build examples/plugin-template out of tree, run its scene.
+add_test(NAME sdk.out_of_tree_plugin
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk_out_of_tree.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 600)
