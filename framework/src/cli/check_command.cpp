@@ -15,12 +15,14 @@ int check_command(const std::string& file, const std::vector<std::string>& overr
   std::cout << "# " << scene.source << ": valid. Resolved scene (defaults filled in):\n"
             << scene.resolved << "\n\n";
   if (scene.liner_profile)
-    fmt::print("# liner: profile ({}, {} pieces)", scene.liner_profile->file.string(),
+    fmt::print("# liner: profile ({}, {} pieces)\n", scene.liner_profile->file.string(),
                scene.liner_profile->outline.size());
   else
-    fmt::print("# liner: {} ({})", scene.liner.plugin->name(), scene.liner.plugin->path().string());
-  fmt::print(", contact law: {} ({})\n", scene.contact.plugin->name(),
-             scene.contact.plugin->path().string());
+    fmt::print("# liner: {} ({})\n", scene.liner.plugin->name(),
+               scene.liner.plugin->path().string());
+  fmt::print("# ball-ball law: {} ({})\n# ball-liner law: {} ({})\n", scene.contact.plugin->name(),
+             scene.contact.plugin->path().string(), scene.ball_liner_contact.plugin->name(),
+             scene.ball_liner_contact.plugin->path().string());
   fmt::print("# {} balls, slice mass {:.3f} kg, mill charge {:.1f} kg\n", model.balls,
              model.slice_mass, model.mill_mass);
   fmt::print("# time step {:.3g} s: critical {:.3g} s, recommended <= {:.3g} s "

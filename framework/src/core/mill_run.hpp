@@ -8,15 +8,9 @@
 
 #include <functional>
 #include <limits>
-#include <stdexcept>
 #include <vector>
 
 namespace millsim {
-
-class InstabilityError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
 
 struct RunSchedule {
   double settle_time;     // with the mill standing [s]
