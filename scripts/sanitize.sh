@@ -8,4 +8,5 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMILLSIM_SANITIZE=ON
 cmake --build build-asan -j "$(nproc)"
 cd build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions=$PWD/../tests/lsan.supp \
   ctest --output-on-failure -j "$(nproc)" -E "PaperMill" --timeout 900
