@@ -1,5 +1,7 @@
 #include "output/summary.hpp"
 
+#include "formulas/scene_formulas.hpp"
+
 #include <fmt/format.h>
 
 #include <sstream>
@@ -64,6 +66,7 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
       {"simulated_s", timing.simulated_s},
       {"wall_s", timing.wall_s},
       {"particle_steps_per_s", static_cast<double>(timing.steps) * model.balls / timing.wall_s},
+      {"empirical", empirical_table(empirical_power(scene))},
       {"modelling", std::move(modelling)},
       {"scene", scene.resolved},
   };
@@ -93,6 +96,7 @@ std::string summary_text(const SceneSpec& scene, const MillModel& model, const P
       power.dissipation.mean, 100.0 * power.by_class[ball_ball] / power.dissipation.mean,
       100.0 * power.by_class[ball_shell] / power.dissipation.mean,
       100.0 * power.by_class[ball_lifter] / power.dissipation.mean);
+  out += empirical_text(empirical_power(scene));
   out += fmt::format("  slice mass {:.3f} kg, mill charge {:.1f} kg (x {:.1f})\n", model.slice_mass,
                      model.mill_mass, model.mass_scale);
   out += fmt::format("  {} steps, {:.2f} s simulated in {:.1f} s wall, {:.3g} particle-steps/s\n",
