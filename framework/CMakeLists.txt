@@ -31,11 +31,41 @@ add_library(millsim_core STATIC
   src/output/power_csv.cpp
   src/output/summary.cpp
   src/run/simulation.cpp
+  src/formulas/empirical_power.cpp
+  src/formulas/scene_formulas.cpp
 )
 target_include_directories(millsim_core PUBLIC src)
 target_link_libraries(millsim_core
   PUBLIC millsim::plugin_api Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS} millsim_warnings)
+
+# Plots (Cairo, through pkg-config).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(millsim_plot STATIC src/plot/line_plot.cpp)
+target_include_directories(millsim_plot PUBLIC src)
+target_link_libraries(millsim_plot PUBLIC fmt::fmt PRIVATE PkgConfig::CAIRO millsim_warnings)
+
+# Studies: sweeps over scene keys on threads and, when built with it, MPI ranks.
+find_package(MPI COMPONENTS CXX QUIET)
+option(MILLSIM_WITH_MPI "Spread sweeps over MPI ranks (needs OpenMPI)" ${MPI_CXX_FOUND})
+if(MILLSIM_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "MILLSIM_WITH_MPI is ON but no MPI was found (Debian: libopenmpi-dev)")
+endif()
+add_library(millsim_study STATIC
+  src/study/toml_text.cpp
+  src/study/study_spec.cpp
+  src/study/study_cases.cpp
+  src/study/case_outcome.cpp
+  src/study/results_csv.cpp
+  src/study/axis_series.cpp
+  src/study/study_plots.cpp
+  src/study/sweep.cpp
+  src/study/transport.cpp
+  $<IF:$<BOOL:${MILLSIM_WITH_MPI}>,src/study/mpi_transport.cpp,src/study/no_mpi_transport.cpp>
+)
+target_link_libraries(millsim_study PUBLIC millsim_core millsim_plot PRIVATE millsim_warnings
+                      $<$<BOOL:${MILLSIM_WITH_MPI}>:MPI::MPI_CXX>)
 
 # The command-line program.
 add_executable(millsim
@@ -44,7 +74,10 @@ add_executable(millsim
   src/cli/run_command.cpp
   src/cli/check_command.cpp
   src/cli/plugins_command.cpp
+  src/cli/sweep_progress.cpp
+  src/cli/sweep_command.cpp
+  src/cli/formulas_command.cpp
 )
-target_link_libraries(millsim PRIVATE millsim_core CLI11::CLI11 millsim_warnings)
+target_link_libraries(millsim PRIVATE millsim_study CLI11::CLI11 millsim_warnings)
 add_dependencies(millsim linear_spring_dashpot rectangular_lifters)
 install(TARGETS millsim RUNTIME DESTINATION bin)

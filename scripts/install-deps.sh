@@ -7,6 +7,8 @@ packages=(
   libeigen3-dev libboost1.74-dev libboost-filesystem1.74-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev
+  pkg-config libcairo2-dev
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -1,0 +1,18 @@
+// results.csv of a study: one row per case, in the order the study lists them.
+//
+// Columns: case, id, one per axis (the case's value of that key), seed, status, power_kw,
+// power_kw_ci95, power_torque_kw, estimate_gap, balls, bond_kw, torque_arm_kw, wall_s.
+// wall_s is last because it is the one column that differs between runs of a study.
+#pragma once
+
+#include "study/case_outcome.hpp"
+#include "study/study_spec.hpp"
+
+#include <string>
+
+namespace millsim {
+
+std::string results_header(const StudySpec& study);
+std::string results_row(const StudyCase& c, const CaseOutcome& o);
+
+} // namespace millsim

@@ -1,0 +1,31 @@
+// The cases of a study: each axis value (grid: each combination) times each seed, applied
+// to the base scene through the scene reader's KEY=VALUE overrides and validated up front.
+#pragma once
+
+#include "scene/mill_setup.hpp"
+#include "scene/scene.hpp"
+#include "study/study_spec.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace millsim {
+
+struct StudyCase {
+  int number;                           // 1-based, in study order
+  std::vector<int> value_index;         // per axis; -1: the axis is at the base scene's value
+  int swept_axis;                       // one_at_a_time: the axis this case varies; grid: -1
+  std::vector<std::string> assignments; // the overrides that make this case, after the study's
+  std::vector<std::string> axis_values; // per axis, the resolved scene's value as TOML text
+  int64_t seed;
+  SceneSpec scene;
+  std::shared_ptr<const MillModel> model;
+  std::string canonical; // the resolved scene as TOML: what identifies a case's result
+  std::string id;        // 16 hex digits of a 64-bit FNV-1a hash of `canonical`
+};
+
+// Builds every case and its mill. A bad value is reported at its place in the study file.
+std::vector<StudyCase> expand_study(const StudySpec& study);
+
+} // namespace millsim

@@ -1,0 +1,138 @@
+#include "study/sweep.hpp"
+
+#include "output/atomic_file.hpp"
+#include "study/case_pool.hpp"
+#include "study/results_csv.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace millsim {
+
+namespace {
+
+std::optional<CaseOutcome> stored_outcome(const fs::path& dir, const StudyCase& c) {
+  std::ifstream in(dir / "cases" / c.id / "result.toml", std::ios::binary);
+  if (!in) return std::nullopt;
+  std::stringstream text;
+  text << in.rdbuf();
+  auto o = parse_outcome(text.str());
+  // The id is a hash: the stored scene itself must match, or the result is someone else's.
+  if (!o || o->id != c.id || o->canonical != c.canonical) return std::nullopt;
+  return o;
+}
+
+void store_outcome(const fs::path& dir, const CaseOutcome& o) {
+  const fs::path case_dir = dir / "cases" / o.id;
+  fs::create_directories(case_dir);
+  if (o.ok) write_file_atomically(case_dir / "summary.json", o.summary_json);
+  write_file_atomically(case_dir / "result.toml", outcome_text(o)); // last: marks it done
+}
+
+CaseOutcome outcome_from(const std::string& message) {
+  auto o = parse_outcome(message);
+  if (!o) throw std::runtime_error("a rank sent an unreadable case outcome");
+  return std::move(*o);
+}
+
+std::string all_rows(const StudySpec& study, const std::vector<StudyCase>& cases,
+                     const std::vector<std::optional<CaseOutcome>>& outcomes) {
+  std::string text = results_header(study);
+  for (size_t k = 0; k < cases.size(); ++k)
+    if (outcomes[k]) text += results_row(cases[k], *outcomes[k]);
+  return text;
+}
+
+} // namespace
+
+std::vector<CaseOutcome> run_sweep(const StudySpec& study, const std::vector<StudyCase>& cases,
+                                   const SweepOptions& options, Transport& transport) {
+  const auto start = std::chrono::steady_clock::now();
+  const bool root = transport.rank() == 0;
+
+  // The distinct scenes (first case of each id) and which cases show each.
+  std::vector<int> runs;
+  std::map<std::string, std::vector<size_t>> cases_of;
+  for (size_t k = 0; k < cases.size(); ++k) {
+    auto& list = cases_of[cases[k].id];
+    if (list.empty()) runs.push_back(static_cast<int>(k));
+    list.push_back(k);
+  }
+
+  std::vector<std::optional<CaseOutcome>> outcomes(cases.size());
+  std::vector<int> pending;
+  std::ofstream csv;
+  int skipped = 0;
+  int done = 0;
+  if (root) {
+    fs::create_directories(options.output);
+    for (const int k : runs) {
+      if (auto o = stored_outcome(options.output, cases[k])) {
+        for (const size_t j : cases_of[cases[k].id])
+          outcomes[j] = *o;
+        ++skipped;
+      } else {
+        pending.push_back(k);
+      }
+    }
+    done = skipped;
+    write_file_atomically(options.output / "results.csv", all_rows(study, cases, outcomes));
+    csv.open(options.output / "results.csv", std::ios::app | std::ios::binary);
+  }
+  transport.broadcast(pending);
+
+  const auto report = [&] {
+    if (options.progress)
+      options.progress(
+          {done, static_cast<int>(runs.size()), skipped,
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+  };
+  if (root) report();
+
+  // Rank 0 records an outcome: its files, then its rows.
+  const auto record = [&](CaseOutcome&& o) {
+    store_outcome(options.output, o);
+    for (const size_t j : cases_of.at(o.id)) {
+      outcomes[j] = o;
+      csv << results_row(cases[j], o);
+    }
+    csv.flush();
+    ++done;
+    report();
+  };
+
+  // Static round-robin: rank r runs pending[r], pending[r + size], ...
+  std::vector<int> mine;
+  for (size_t k = transport.rank(); k < pending.size(); k += transport.size())
+    mine.push_back(pending[k]);
+  CasePool<CaseOutcome>::run(
+      options.jobs, mine.size(), [&](size_t k) { return run_case(cases[mine[k]]); },
+      [&](size_t, CaseOutcome&& o) {
+        if (root)
+          record(std::move(o));
+        else
+          transport.send_to_root(outcome_text(o));
+      },
+      [&] {
+        if (!root) return;
+        while (auto message = transport.receive(false))
+          record(outcome_from(*message));
+      });
+  if (!root) return {};
+  while (done < static_cast<int>(runs.size())) {
+    record(outcome_from(*transport.receive(true)));
+  }
+  csv.close();
+  write_file_atomically(options.output / "results.csv", all_rows(study, cases, outcomes));
+  std::vector<CaseOutcome> out;
+  for (auto& o : outcomes)
+    out.push_back(std::move(*o));
+  return out;
+}
+
+} // namespace millsim

@@ -1,0 +1,18 @@
+// TOML values as text that parses back to the same value: the form a study hands to the
+// scene reader's KEY=VALUE overrides and writes into results.csv.
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <string>
+
+namespace millsim {
+
+// Numbers in the shortest form that reads back bit for bit; strings quoted; arrays
+// bracketed. Tables are not scene values and are refused (std::invalid_argument).
+std::string toml_value_text(const toml::node& node);
+
+// The shortest decimal text that reads back as exactly `x`.
+std::string exact_number_text(double x);
+
+} // namespace millsim
