@@ -12,11 +12,15 @@ add_executable(millsim_tests
   test_scene.cpp
   test_mill.cpp
   test_cli.cpp
+  test_formulas.cpp
+  test_study.cpp
+  test_sweep.cpp
 )
-target_link_libraries(millsim_tests PRIVATE millsim_core GTest::gtest_main millsim_warnings)
+target_link_libraries(millsim_tests PRIVATE millsim_study GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
   MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MILLSIM_CLI="$<TARGET_FILE:millsim>")
+  MILLSIM_CLI="$<TARGET_FILE:millsim>"
+  $<$<BOOL:${MILLSIM_WITH_MPI}>:MILLSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
 add_dependencies(millsim_tests millsim linear_spring_dashpot rectangular_lifters)
 gtest_discover_tests(millsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -26,6 +26,21 @@ int main(int argc, char** argv) {
   check_cmd->add_option("scene", check_scene, "scene file (TOML)")->required();
   check_cmd->add_option("--set", check_overrides, "override a scene key");
 
+  SweepOptions sweep;
+  auto* sweep_cmd = app.add_subcommand("sweep", "run a study: a base scene swept over keys");
+  sweep_cmd->add_option("study", sweep.study, "study file (TOML)")->required();
+  sweep_cmd->add_option("-o,--output", sweep.output, "directory for results.csv, cases/, plots")
+      ->capture_default_str();
+  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+
+  std::string formulas_scene;
+  std::vector<std::string> formulas_overrides;
+  auto* formulas_cmd =
+      app.add_subcommand("formulas", "print the empirical power formulas for a scene");
+  formulas_cmd->add_option("scene", formulas_scene, "scene file (TOML)")->required();
+  formulas_cmd->add_option("--set", formulas_overrides, "override a scene key");
+
   auto* plugins_cmd = app.add_subcommand("plugins", "list the plugins millsim can load");
 
   CLI11_PARSE(app, argc, argv);
@@ -33,6 +48,8 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check_scene, check_overrides);
     if (*plugins_cmd) return plugins_command();
+    if (*sweep_cmd) return sweep_command(sweep);
+    if (*formulas_cmd) return formulas_command(formulas_scene, formulas_overrides);
   } catch (const millsim::SceneError& e) {
     fmt::print(stderr, "millsim: {}\n", e.what());
     return exit_bad_input;

@@ -1,0 +1,86 @@
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/sweep_progress.hpp"
+#include "study/axis_series.hpp"
+#include "study/study_cases.hpp"
+#include "study/study_plots.hpp"
+#include "study/sweep.hpp"
+#include "study/transport.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <thread>
+
+namespace millsim::cli {
+
+namespace {
+
+// Default threads: all cores, shared between the ranks mpirun put on this node.
+int default_jobs() {
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  const int ranks_here = local ? std::max(1, std::atoi(local)) : 1;
+  return std::max(1, cores / ranks_here);
+}
+
+void print_curves(const StudySpec& study, const std::vector<StudyCase>& cases,
+                  const std::vector<CaseOutcome>& outcomes) {
+  for (size_t a = 0; a < study.axes.size(); ++a) {
+    for (const AxisSeries& s : axis_series(study, cases, outcomes, a)) {
+      fmt::print("power against {}{}:\n", study.axes[a].key,
+                 s.name.empty() ? "" : " (" + s.name + ")");
+      fmt::print("  {:>14}  {:>10} {:>9}  {:>9} {:>11}\n", "value", "DEM kW", "+/- 95 %", "Bond kW",
+                 "torque arm");
+      for (const AxisPoint& p : s.points)
+        fmt::print("  {:>14}  {:10.4f} {:9.4f}  {:9.4f} {:11.4f}\n", p.label, p.power_kw,
+                   p.power_ci95_kw, p.bond_kw, p.torque_arm_kw);
+      if (study.axes[a].key == "mill.diameter")
+        if (const auto fit = fit_power_law(s.points))
+          fmt::print("  fitted: P = {:.4g} kW x D^{:.3f} (least squares on log P, log D)\n",
+                     fit->prefactor, fit->exponent);
+    }
+  }
+}
+
+} // namespace
+
+int sweep_command(const SweepOptions& options) {
+  // Every case is validated before anything runs or any file is written.
+  const StudySpec study = parse_study_file(options.study);
+  const std::vector<StudyCase> cases = expand_study(study);
+
+  std::unique_ptr<Transport> transport =
+      launched_by_mpirun() ? make_mpi_transport() : std::make_unique<LocalTransport>();
+  const bool root = transport->rank() == 0;
+  const int jobs = options.jobs > 0 ? options.jobs : default_jobs();
+  if (root)
+    fmt::print(
+        stderr, "millsim: {} cases ({} axes, {}) on {} rank(s) x {} thread(s); output in {}\n",
+        cases.size(), study.axes.size(), study.mode == StudyMode::grid ? "grid" : "one at a time",
+        transport->size(), jobs, options.output);
+
+  SweepProgressLine line(stderr);
+  millsim::SweepOptions sweep{options.output, jobs,
+                              [&](const SweepProgress& p) { line.update(p); }};
+  const std::vector<CaseOutcome> outcomes = run_sweep(study, cases, sweep, *transport);
+  if (!root) return exit_ok;
+  line.finish();
+
+  print_curves(study, cases, outcomes);
+  const auto plots = plot_study(options.output, study, cases, outcomes);
+  const auto failed =
+      std::count_if(outcomes.begin(), outcomes.end(), [](const CaseOutcome& o) { return !o.ok; });
+  fmt::print("  wrote {}/results.csv, cases/<id>/summary.json and {} plot(s)\n", options.output,
+             plots.size());
+  if (failed > 0) {
+    fmt::print(stderr,
+               "millsim: {} case(s) blew up numerically (status 'unstable' in results.csv)\n",
+               failed);
+    return exit_unstable;
+  }
+  return exit_ok;
+}
+
+} // namespace millsim::cli
