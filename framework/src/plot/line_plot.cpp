@@ -156,6 +156,16 @@ void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
   }
   cairo_restore(cr);
   cairo_set_font_size(cr, 12);
+  double legend_width = 0.0;
+  for (const PlotSeries& s : plot.series) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, s.name.c_str(), &e);
+    legend_width = std::max(legend_width, e.x_advance);
+  }
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.85); // the legend stays readable over the data
+  cairo_rectangle(cr, left + 6, top + 6, legend_width + 48,
+                  18.0 * static_cast<double>(plot.series.size()) + 4);
+  cairo_fill(cr);
   double ly = top + 16;
   for (const PlotSeries& s : plot.series) {
     cairo_set_source_rgb(cr, s.rgb[0], s.rgb[1], s.rgb[2]);

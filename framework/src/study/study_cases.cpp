@@ -43,6 +43,13 @@ std::vector<std::pair<std::vector<int>, int>> combinations(const StudySpec& stud
   }
 }
 
+// The message of an error raised by an override, without its "--set KEY: " place.
+std::string override_message(const SceneError& e) {
+  const std::string text = e.what();
+  const std::string prefix = e.where().source + ": ";
+  return text.starts_with(prefix) ? text.substr(prefix.size()) : text;
+}
+
 // Resolves one case; a SceneError raised by a value of an axis (or a study override) is
 // moved to that value's place in the study file.
 SceneSpec resolve_case(const StudySpec& study, const std::vector<std::string>& assignments,
@@ -52,7 +59,7 @@ SceneSpec resolve_case(const StudySpec& study, const std::vector<std::string>& a
     try {
       apply_override(doc, assignments[k]);
     } catch (const SceneError& e) {
-      throw SceneError(places[k], e.key(), e.what());
+      throw SceneError(places[k], e.key(), override_message(e));
     }
   }
   try {
@@ -61,7 +68,7 @@ SceneSpec resolve_case(const StudySpec& study, const std::vector<std::string>& a
     for (size_t k = 0; k < assignments.size(); ++k)
       if (e.where().source == "--set " + e.key() &&
           assignments[k].compare(0, e.key().size() + 1, e.key() + "=") == 0)
-        throw SceneError(places[k], e.key(), e.what());
+        throw SceneError(places[k], e.key(), override_message(e));
     throw;
   }
 }
