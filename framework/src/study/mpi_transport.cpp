@@ -4,6 +4,7 @@
 
 #include <mpi.h>
 
+#include <exception>
 #include <stdexcept>
 
 namespace millsim {
@@ -26,6 +27,8 @@ public:
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
   }
   ~MpiTransport() override {
+    // Failing on one rank: the others would wait for it forever, so end the whole job.
+    if (std::uncaught_exceptions() > 0) MPI_Abort(MPI_COMM_WORLD, 1);
     MPI_Barrier(MPI_COMM_WORLD); // no rank leaves while rank 0 may still be receiving
     MPI_Finalize();
   }
