@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 namespace millsim {
@@ -79,8 +80,14 @@ std::vector<std::filesystem::path> plot_study(const std::filesystem::path& dir,
         arm.y.push_back(p.torque_arm_kw);
       }
       plot.series.push_back(std::move(dem));
-      plot.series.push_back(std::move(bond));
-      plot.series.push_back(std::move(arm));
+      // The formulas do not see every key (friction, lifters, sizes): a line equal to one
+      // already drawn is left out rather than drawn again under another name.
+      for (PlotSeries* formula : {&bond, &arm}) {
+        const bool drawn = std::any_of(plot.series.begin(), plot.series.end(), [&](const auto& p) {
+          return p.dashed && p.x == formula->x && p.y == formula->y;
+        });
+        if (!drawn) plot.series.push_back(std::move(*formula));
+      }
     }
     files.push_back(dir / (axis.key + ".png"));
     write_plot_png(files.back(), plot);
