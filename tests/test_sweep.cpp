@@ -147,6 +147,26 @@ TEST(Sweep, ABadStudyIsRefusedBeforeAnythingRuns) {
   fs::remove_all(dir);
 }
 
+TEST(Sweep, ACaseThatBlowsUpIsRecordedAndTheOthersFinish) {
+  const fs::path dir = fresh_dir("unstable");
+  fs::create_directories(dir);
+  std::ofstream(dir / "study.toml") << "base = \"" << small_mill << "\"\n"
+                                    << "[[axis]]\nkey = \"contact.normal_stiffness\"\n"
+                                       "values = [20.0, 4e5]\n";
+  const Result r =
+      millsim("sweep " + (dir / "study.toml").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  const std::string csv = read(dir / "out" / "results.csv");
+  EXPECT_NE(csv.find("\n1,"), std::string::npos);
+  EXPECT_NE(csv.find(",unstable,,,,,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",ok,"), std::string::npos) << csv;
+  // A blow-up is a result too: the rerun does not repeat it.
+  const Result again =
+      millsim("sweep " + (dir / "study.toml").string() + " -o " + (dir / "out").string());
+  EXPECT_NE(again.output.find("(2 found finished)"), std::string::npos) << again.output;
+  fs::remove_all(dir);
+}
+
 TEST(Formulas, CommandPrintsBondAndTorqueArm) {
   const Result r = millsim("formulas " + small_mill);
   EXPECT_EQ(r.code, 0) << r.output;
