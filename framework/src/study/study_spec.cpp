@@ -4,6 +4,7 @@
 #include "scene/table_reader.hpp"
 #include "study/toml_text.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
