@@ -36,6 +36,8 @@ add_library(millsim_core STATIC
   src/output/summary.cpp
   src/run/simulation.cpp
   src/run/checkpoint.cpp
+  src/formulas/empirical_power.cpp
+  src/formulas/scene_formulas.cpp
 )
 target_include_directories(millsim_core PUBLIC src)
 target_compile_definitions(millsim_core PRIVATE MILLSIM_VERSION="${PROJECT_VERSION}")
@@ -53,6 +55,32 @@ add_library(millsim_render STATIC
 )
 target_link_libraries(millsim_render PUBLIC millsim_core PkgConfig::CAIRO PRIVATE millsim_warnings)
 
+# Plots (Cairo).
+add_library(millsim_plot STATIC src/plot/line_plot.cpp)
+target_include_directories(millsim_plot PUBLIC src)
+target_link_libraries(millsim_plot PUBLIC fmt::fmt PRIVATE PkgConfig::CAIRO millsim_warnings)
+
+# Studies: sweeps over scene keys on threads and, when built with it, MPI ranks.
+find_package(MPI COMPONENTS CXX QUIET)
+option(MILLSIM_WITH_MPI "Spread sweeps over MPI ranks (needs OpenMPI)" ${MPI_CXX_FOUND})
+if(MILLSIM_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "MILLSIM_WITH_MPI is ON but no MPI was found (Debian: libopenmpi-dev)")
+endif()
+add_library(millsim_study STATIC
+  src/study/toml_text.cpp
+  src/study/study_spec.cpp
+  src/study/study_cases.cpp
+  src/study/case_outcome.cpp
+  src/study/results_csv.cpp
+  src/study/axis_series.cpp
+  src/study/study_plots.cpp
+  src/study/sweep.cpp
+  src/study/transport.cpp
+  $<IF:$<BOOL:${MILLSIM_WITH_MPI}>,src/study/mpi_transport.cpp,src/study/no_mpi_transport.cpp>
+)
+target_link_libraries(millsim_study PUBLIC millsim_core millsim_plot PRIVATE millsim_warnings
+                      $<$<BOOL:${MILLSIM_WITH_MPI}>:MPI::MPI_CXX>)
+
 # The command-line program.
 add_executable(millsim
   src/cli/main.cpp
@@ -62,8 +90,12 @@ add_executable(millsim
   src/cli/check_command.cpp
   src/cli/plugins_command.cpp
   src/cli/render_command.cpp
+  src/cli/sweep_progress.cpp
+  src/cli/sweep_command.cpp
+  src/cli/formulas_command.cpp
 )
-target_link_libraries(millsim PRIVATE millsim_core millsim_render CLI11::CLI11 millsim_warnings)
+target_link_libraries(millsim PRIVATE millsim_core millsim_render millsim_study CLI11::CLI11
+                      millsim_warnings)
 add_dependencies(millsim linear_spring_dashpot hertz_mindlin rectangular_lifters
                  trapezoidal_lifters triangular_lifters semicircular_lifters)
 install(TARGETS millsim RUNTIME DESTINATION bin)

@@ -9,6 +9,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev
   pkg-config libcairo2-dev
+  libopenmpi-dev openmpi-bin
   "$@"
 )
 

@@ -21,13 +21,17 @@ add_executable(millsim_tests
   test_scene_pairs.cpp
   test_mill.cpp
   test_cli.cpp
+  test_formulas.cpp
+  test_study.cpp
+  test_sweep.cpp
 )
-target_link_libraries(millsim_tests PRIVATE millsim_core GTest::gtest_main millsim_warnings)
+target_link_libraries(millsim_tests PRIVATE millsim_study GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
   MILLSIM_BROKEN_PLUGIN_DIR="${MILLSIM_BROKEN_PLUGIN_DIR}"
   MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MILLSIM_CLI="$<TARGET_FILE:millsim>")
+  MILLSIM_CLI="$<TARGET_FILE:millsim>"
+  $<$<BOOL:${MILLSIM_WITH_MPI}>:MILLSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
 add_dependencies(millsim_tests millsim linear_spring_dashpot hertz_mindlin rectangular_lifters
                  trapezoidal_lifters triangular_lifters semicircular_lifters
                  ${MILLSIM_BROKEN_PLUGIN_TARGETS})

@@ -18,7 +18,15 @@ struct RunOptions {
   std::string colour_by = "speed";    // "speed" or "size"
 };
 
+struct SweepOptions {
+  std::string study;
+  std::string output = "millsim-sweep";
+  int jobs = 0; // 0: all cores (shared between the MPI ranks of a node)
+};
+
 int run_command(const RunOptions& options);
+int sweep_command(const SweepOptions& options);
+int formulas_command(const std::string& scene, const std::vector<std::string>& overrides);
 int check_command(const std::string& scene, const std::vector<std::string>& overrides);
 int plugins_command();
 // Draws the scene's liner alone into `output` (PNG), for checking a geometry.
