@@ -45,6 +45,22 @@ TEST(Study, ParsesAxesWithValuesAndRanges) {
   EXPECT_EQ(s.mode, StudyMode::grid);
 }
 
+// Liners of different shapes take different keys: an inline table replaces the whole [liner].
+TEST(Study, AnInlineTableValueReplacesAWholeSceneTable) {
+  const std::string text =
+      "base = \"" + small_mill +
+      "\"\n[[axis]]\nkey = \"liner\"\nvalues = [\n"
+      "  {geometry = \"rectangular_lifters\", count = 4, height = 0.01, width = 0.02},\n"
+      "  {geometry = \"triangular_lifters\", count = 6, height = 0.012, base_width = 0.03},\n]\n";
+  const auto cases = expand_study(parse(text));
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_EQ(cases[0].scene.liner.plugin->name(), "rectangular_lifters");
+  EXPECT_EQ(cases[1].scene.liner.plugin->name(), "triangular_lifters");
+  EXPECT_EQ(cases[1].scene.liner.values[0], 6.0);  // count
+  EXPECT_EQ(cases[1].scene.liner.values[2], 0.03); // base_width
+  EXPECT_NE(cases[0].id, cases[1].id);
+}
+
 TEST(Study, GridIsEveryCombinationLastAxisFastestSeedsInnermost) {
   const auto cases = expand_study(parse(study_text("grid", "seeds = [4, 9]\n")));
   ASSERT_EQ(cases.size(), 2u * 3u * 2u);

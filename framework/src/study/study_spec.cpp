@@ -59,8 +59,6 @@ StudyAxis read_axis(const toml::node& node, size_t index, const std::string& sou
     if (list == nullptr || list->empty())
       throw SceneError(place_of(*values, source), axis.key, "values must be a non-empty array");
     for (const toml::node& v : *list) {
-      if (v.is_table())
-        throw SceneError(place_of(v, source), axis.key, "a table is not a scene value");
       axis.values.push_back(toml_value_text(v));
       axis.numbers.push_back(v.is_number() ? v.value<double>() : std::nullopt);
       axis.places.push_back(place_of(v, source));

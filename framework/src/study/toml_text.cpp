@@ -26,7 +26,13 @@ std::string toml_value_text(const toml::node& node) {
       out += (k ? ", " : "") + toml_value_text((*a)[k]);
     return out + "]";
   }
-  throw std::invalid_argument("a table is not a scene value");
+  if (const auto* t = node.as_table()) { // an inline table replaces a whole scene table
+    std::string out = "{";
+    for (auto&& [key, value] : *t)
+      out += (out.size() > 1 ? ", " : "") + std::string(key.str()) + " = " + toml_value_text(value);
+    return out + "}";
+  }
+  throw std::invalid_argument("not a scene value");
 }
 
 } // namespace millsim

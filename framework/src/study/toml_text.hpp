@@ -9,7 +9,7 @@
 namespace millsim {
 
 // Numbers in the shortest form that reads back bit for bit; strings quoted; arrays
-// bracketed. Tables are not scene values and are refused (std::invalid_argument).
+// bracketed; inline tables braced (a table value replaces a whole scene table).
 std::string toml_value_text(const toml::node& node);
 
 // The shortest decimal text that reads back as exactly `x`.
