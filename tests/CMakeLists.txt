@@ -15,6 +15,7 @@ add_executable(millsim_tests
   test_energy.cpp
   test_broad_phase.cpp
   test_liner.cpp
+  test_lifter_face.cpp
   test_geometries.cpp
   test_profile.cpp
   test_scene.cpp

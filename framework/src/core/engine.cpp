@@ -186,8 +186,7 @@ void Engine::ball_liner_forces(double elapsed) {
     while (old_end < previous_walls_.size() && previous_walls_[old_end].ball == i)
       ++old_end;
     if (touches_.empty()) continue;
-    claimed_.assign(old_end - old_begin, 0);
-
+    const size_t first = walls_.size();
     for (const LinerTouch& t : touches_) {
       const size_t c = walls_.size();
       const double cx = cos_a * t.px - sin_a * t.py;
@@ -206,19 +205,28 @@ void Engine::ball_liner_forces(double elapsed) {
       batch.r_eff[c] = ri;
       batch.m_eff[c] = b.mass[i];
       max_overlap_ratio_ = std::max(max_overlap_ratio_, t.overlap / ri);
-
-      // Carry the history of the same feature, or of a neighbouring one the ball slid from.
-      double* row = batch.history.data() + c * width;
-      std::fill_n(row, width, 0.0);
-      size_t match = old_end;
-      for (size_t k = old_begin; k < old_end && match == old_end; ++k)
-        if (!claimed_[k - old_begin] && previous_walls_[k].feature == t.feature) match = k;
-      for (size_t k = old_begin; k < old_end && match == old_end; ++k)
-        if (!claimed_[k - old_begin] && liner_->adjacent(previous_walls_[k].feature, t.feature))
-          match = k;
-      if (match != old_end) {
-        claimed_[match - old_begin] = 1;
-        std::copy_n(previous_wall_history_.data() + match * width, width, row);
+      std::fill_n(batch.history.data() + c * width, width, 0.0);
+    }
+    // Carry histories over: first every contact on the same feature as last step, then the
+    // rest from a neighbouring feature the ball slid from. In one pass, a new contact (a
+    // lifter face) could take the history of a neighbour that persists (the shell under it).
+    claimed_.assign(old_end - old_begin, 0);
+    matched_.assign(walls_.size() - first, 0);
+    for (const bool same_feature : {true, false}) {
+      for (size_t c = first; c < walls_.size(); ++c) {
+        if (matched_[c - first]) continue;
+        for (size_t k = old_begin; k < old_end; ++k) {
+          const int32_t before = previous_walls_[k].feature;
+          const int32_t now = walls_[c].feature;
+          if (claimed_[k - old_begin] ||
+              !(same_feature ? before == now : liner_->adjacent(before, now)))
+            continue;
+          claimed_[k - old_begin] = 1;
+          matched_[c - first] = 1;
+          std::copy_n(previous_wall_history_.data() + k * width, width,
+                      batch.history.data() + c * width);
+          break;
+        }
       }
     }
   }

@@ -134,7 +134,7 @@ private:
   std::vector<LinerTouch> touches_;
   ContactBatchBuffer wall_batch_;
   std::vector<double> previous_wall_history_;
-  std::vector<char> claimed_;
+  std::vector<char> claimed_, matched_;
 };
 
 } // namespace millsim
