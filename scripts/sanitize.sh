@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Builds millsim with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ and runs
-# the test suite there (the long paper-mill test excluded: it is covered by ./test.sh).
+# the test suite there. Excluded, both covered by ./test.sh: the long paper-mill test, and the
+# MPI test (OpenMPI's own start-up allocations, in its unloaded components, are reported as
+# leaks that no suppression can name).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMILLSIM_SANITIZE=ON \
@@ -9,4 +11,4 @@ cmake --build build-asan -j "$(nproc)"
 cd build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$PWD/../tests/lsan.supp \
-  ctest --output-on-failure -j "$(nproc)" -E "PaperMill" --timeout 900
+  ctest --output-on-failure -j "$(nproc)" -E "PaperMill|MpiRanks" --timeout 900
