@@ -113,6 +113,38 @@ TEST(Engine, VerletListFindsEveryContactOfABruteForceSearch) {
   EXPECT_GT(checked, 1000u); // the balls fell and touched
 }
 
+// The engine looks for liner contacts only among the wall list's balls and primitives; a
+// search of every ball against every primitive must find the same contacts, in a mill
+// turning fast enough that the list goes stale by rotation as well as by ball motion.
+TEST(Engine, WallListFindsEveryLinerContactOfABruteForceSearch) {
+  for (const char* speed : {"mill.critical_speed_fraction=0.6", "mill.critical_speed_fraction=2.0"}) {
+    const MillModel model = build_mill(standard_with({"charge.filling=0.5", speed}));
+    Engine engine(model.setup);
+    engine.set_mill_speed(model.schedule.mill_omega);
+    size_t checked = 0;
+    for (int k = 1; k <= 40000; ++k) {
+      engine.step();
+      if (k % 89 != 0) continue;
+      const Balls& b = engine.balls();
+      const double c = std::cos(engine.mill_angle());
+      const double s = std::sin(engine.mill_angle());
+      std::vector<std::pair<uint32_t, int32_t>> expected, found;
+      for (uint32_t i = 0; i < b.size(); ++i) {
+        std::vector<LinerTouch> touches;
+        engine.liner()->touches_brute_force(c * b.x[i] + s * b.y[i], -s * b.x[i] + c * b.y[i],
+                                            b.radius[i], touches);
+        for (const LinerTouch& t : touches)
+          expected.emplace_back(i, t.feature);
+      }
+      for (const ContactState& contact : engine.contacts())
+        if (contact.liner) found.emplace_back(contact.ball, contact.other);
+      ASSERT_EQ(found, expected) << speed << ", step " << k;
+      checked += found.size();
+    }
+    EXPECT_GT(checked, 500u) << speed; // the balls pressed on the liner
+  }
+}
+
 // The paper's calibration mill at 50 % filling and 60 % of critical speed, with its contact
 // parameters and no fitting: measured power 1.215 kW. Also the conservation check: energy
 // dissipated in contacts per unit time against liner torque x mill speed.

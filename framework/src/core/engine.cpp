@@ -23,9 +23,16 @@ double skin_of(const Balls& b) {
   return b.size() ? skin_fraction * b.radius.minCoeff() : 0.0;
 }
 
+// How much closer than a ball's radius a primitive must be to be one of the ball's wall
+// candidates, in skins. Between two builds of the wall list a ball moves less than one skin in
+// the lab (the list is never older than the Verlet list, and the ball stays within half a
+// skin of where it was when that was built) and the liner turns less than half a skin at its
+// outer radius: less than 1.5 skins in the mill frame.
+constexpr double wall_margin_skins = 2.0;
+
 std::optional<Liner> make_liner(const std::vector<millsim_primitive>& outline, const Balls& b) {
   if (outline.empty()) return std::nullopt;
-  return Liner(outline, b.size() ? b.radius.maxCoeff() : 0.0);
+  return Liner(outline, b.size() ? b.radius.maxCoeff() + wall_margin_skins * skin_of(b) : 0.0);
 }
 
 } // namespace
@@ -76,8 +83,13 @@ void Engine::compute_forces(double elapsed) {
   fx_.setZero();
   fy_.setZero();
   torque_.setZero();
+  const bool rebuild = neighbours_stale();
+  if (rebuild) build_neighbours();
   ball_ball_forces(elapsed);
-  if (liner_) ball_liner_forces(elapsed);
+  if (liner_) {
+    if (rebuild || wall_list_turned()) build_wall_candidates();
+    ball_liner_forces(elapsed);
+  }
 }
 
 bool Engine::neighbours_stale() const {
@@ -86,21 +98,45 @@ bool Engine::neighbours_stale() const {
   return ((balls_.x - x_at_build_).square() + (balls_.y - y_at_build_).square() > limit).any();
 }
 
+void Engine::build_neighbours() {
+  const Balls& b = balls_;
+  grid_.overlapping_pairs(b.x.data(), b.y.data(), inflated_radius_.data(), b.size(), neighbours_);
+  x_at_build_ = b.x;
+  y_at_build_ = b.y;
+  neighbour_constants_.resize(neighbours_.size());
+  for (size_t k = 0; k < neighbours_.size(); ++k) {
+    const uint32_t i = neighbours_[k].i;
+    const uint32_t j = neighbours_[k].j;
+    neighbour_constants_[k] = {b.radius[i] * b.radius[j] / (b.radius[i] + b.radius[j]),
+                               b.mass[i] * b.mass[j] / (b.mass[i] + b.mass[j]),
+                               1.0 / std::min(b.radius[i], b.radius[j])};
+  }
+}
+
+bool Engine::wall_list_turned() const {
+  return std::abs(mill_angle_ - wall_list_angle_) * liner_->outer_radius() > 0.5 * skin_;
+}
+
+void Engine::build_wall_candidates() {
+  const Balls& b = balls_;
+  const double cos_a = std::cos(mill_angle_);
+  const double sin_a = std::sin(mill_angle_);
+  wall_balls_.clear();
+  wall_candidate_start_.assign(1, 0);
+  wall_candidates_.clear();
+  for (uint32_t i = 0; i < b.size(); ++i) {
+    const double mx = cos_a * b.x[i] + sin_a * b.y[i];
+    const double my = -sin_a * b.x[i] + cos_a * b.y[i];
+    liner_->nearby(mx, my, b.radius[i] + wall_margin_skins * skin_, wall_candidates_);
+    if (wall_candidates_.size() == wall_candidate_start_.back()) continue;
+    wall_balls_.push_back(i);
+    wall_candidate_start_.push_back(static_cast<uint32_t>(wall_candidates_.size()));
+  }
+  wall_list_angle_ = mill_angle_;
+}
+
 void Engine::ball_ball_forces(double elapsed) {
   const Balls& b = balls_;
-  if (neighbours_stale()) {
-    grid_.overlapping_pairs(b.x.data(), b.y.data(), inflated_radius_.data(), b.size(), neighbours_);
-    x_at_build_ = b.x;
-    y_at_build_ = b.y;
-    neighbour_constants_.resize(neighbours_.size());
-    for (size_t k = 0; k < neighbours_.size(); ++k) {
-      const uint32_t i = neighbours_[k].i;
-      const uint32_t j = neighbours_[k].j;
-      neighbour_constants_[k] = {b.radius[i] * b.radius[j] / (b.radius[i] + b.radius[j]),
-                                 b.mass[i] * b.mass[j] / (b.mass[i] + b.mass[j]),
-                                 1.0 / std::min(b.radius[i], b.radius[j])};
-    }
-  }
   pairs_.clear();
   pair_nx_.clear();
   pair_ny_.clear();
@@ -197,13 +233,16 @@ void Engine::ball_liner_forces(double elapsed) {
   batch.resize(0);
 
   size_t old_begin = 0; // last step's contacts of the current ball: [old_begin, old_end)
-  for (uint32_t i = 0; i < b.size(); ++i) {
+  for (size_t w = 0; w < wall_balls_.size(); ++w) {
+    const uint32_t i = wall_balls_[w];
     const double ri = b.radius[i];
     // Ball centre in the mill frame (rotate by -mill angle).
     const double mx = cos_a * b.x[i] + sin_a * b.y[i];
     const double my = -sin_a * b.x[i] + cos_a * b.y[i];
     touches_.clear();
-    liner_->touches(mx, my, ri, touches_);
+    liner_->touches_among({wall_candidates_.data() + wall_candidate_start_[w],
+                           wall_candidate_start_[w + 1] - wall_candidate_start_[w]},
+                          mx, my, ri, touches_);
     while (old_begin < previous_walls_.size() && previous_walls_[old_begin].ball < i)
       ++old_begin;
     size_t old_end = old_begin;

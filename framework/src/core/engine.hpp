@@ -92,7 +92,10 @@ private:
   // Forces of the current state; `elapsed` [s] is the time the contact springs and the
   // energy ledger advance by (0 for the initial state).
   void compute_forces(double elapsed);
+  void build_neighbours();
   void ball_ball_forces(double elapsed);
+  bool wall_list_turned() const;
+  void build_wall_candidates();
   void ball_liner_forces(double elapsed);
   void kick(double half_dt);
   // Throws InstabilityError when a batch's outputs summed to a non-finite number.
@@ -137,6 +140,12 @@ private:
     uint32_t ball;
     int32_t feature;
   };
+  // Wall list: the balls that may touch the liner before the list is rebuilt (with the
+  // Verlet list, or once the liner has turned half a skin at its outer radius), ascending,
+  // and the primitives each may touch: wall_candidates_[start[w], start[w + 1]).
+  std::vector<uint32_t> wall_balls_, wall_candidate_start_;
+  std::vector<int32_t> wall_candidates_;
+  double wall_list_angle_ = 0.0; // mill angle when the wall list was built [rad]
   std::vector<WallContact> walls_, previous_walls_;
   std::vector<LinerTouch> touches_;
   ContactBatchBuffer wall_batch_;

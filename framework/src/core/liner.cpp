@@ -241,13 +241,27 @@ int Liner::bucket_of(double x, double y) const {
   return std::min(static_cast<int>(a * (bucket_count_ / two_pi)), bucket_count_ - 1);
 }
 
+std::span<const int32_t> Liner::bucket(double x, double y) const {
+  const int b = bucket_of(x, y);
+  return {bucket_items_.data() + bucket_start_[b],
+          static_cast<size_t>(bucket_start_[b + 1] - bucket_start_[b])};
+}
+
 void Liner::touches(double x, double y, double r, std::vector<LinerTouch>& out) const {
   const double reach = inner_radius_ - r;
   if (reach > 0.0 && x * x + y * y < reach * reach) return;
-  const int b = bucket_of(x, y);
-  touches_among({bucket_items_.data() + bucket_start_[b],
-                 static_cast<size_t>(bucket_start_[b + 1] - bucket_start_[b])},
-                x, y, r, out);
+  touches_among(bucket(x, y), x, y, r, out);
+}
+
+void Liner::nearby(double x, double y, double distance, std::vector<int32_t>& out) const {
+  const double clear = inner_radius_ - distance;
+  if (clear > 0.0 && x * x + y * y < clear * clear) return;
+  for (const int32_t k : bucket(x, y)) {
+    const Closest c = closest(k, x, y);
+    const double gap2 = c.end < 0 ? c.side * c.side
+                                  : (x - c.qx) * (x - c.qx) + (y - c.qy) * (y - c.qy);
+    if (gap2 < distance * distance) out.push_back(k);
+  }
 }
 
 void Liner::touches_brute_force(double x, double y, double r, std::vector<LinerTouch>& out) const {

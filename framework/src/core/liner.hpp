@@ -32,6 +32,13 @@ public:
 
   // Appends the touches of a disc at (x, y) [m, mill frame] of radius r <= reach.
   void touches(double x, double y, double r, std::vector<LinerTouch>& out) const;
+  // The same among `candidates` alone (ascending primitive indices), which must hold every
+  // primitive within r of (x, y), e.g. from nearby() with a larger distance; the touches
+  // and their order are those of touches().
+  void touches_among(std::span<const int32_t> candidates, double x, double y, double r,
+                     std::vector<LinerTouch>& out) const;
+  // Appends, ascending, the primitives closer than `distance` <= reach to (x, y) [m].
+  void nearby(double x, double y, double distance, std::vector<int32_t>& out) const;
   // The same, checking every primitive; the reference for tests.
   void touches_brute_force(double x, double y, double r, std::vector<LinerTouch>& out) const;
 
@@ -63,8 +70,7 @@ private:
   static Shape shape_of(const millsim_primitive& p);
   Closest closest(int32_t k, double x, double y) const;
   double distance_from_axis_min(int32_t k) const;
-  void touches_among(std::span<const int32_t> candidates, double x, double y, double r,
-                     std::vector<LinerTouch>& out) const;
+  std::span<const int32_t> bucket(double x, double y) const;
   void build_buckets(double reach);
   int bucket_of(double x, double y) const;
 
