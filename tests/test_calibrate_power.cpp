@@ -17,8 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Short runs: 4 measured revolutions of the small mill, one discarded.
-const std::string quick = " --set run.revolutions=4 --set run.settle_revolutions=1";
+// Short runs: 6 measured revolutions of the small mill, one discarded.
+const std::string quick = " --set run.revolutions=6 --set run.settle_revolutions=1";
 
 // Seventeen significant digits: the number reads back exactly.
 std::string exact(double x) {
@@ -77,7 +77,7 @@ TEST(CalibratePower, FitsBackTheSpeedThatMadeTheMeasuredPower) {
   EXPECT_EQ(check.code, 0) << check.output;
   const toml::table calibrated = toml::parse_file(scene.string());
   EXPECT_DOUBLE_EQ(calibrated.at_path("mill.critical_speed_fraction").value_or(-1.0), value);
-  EXPECT_EQ(calibrated.at_path("run.revolutions").value_or(0), 4);
+  EXPECT_EQ(calibrated.at_path("run.revolutions").value_or(0), 6);
   fs::remove_all(dir);
 }
 

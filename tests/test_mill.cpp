@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 
 namespace millsim {
 namespace {
@@ -77,6 +78,50 @@ TEST(BatchMeans, StudentIntervalOfKnownSamples) {
   // s = sqrt(2.5), t(0.975, 4) = 2.7764451051977987
   EXPECT_NEAR(e.ci95, 2.7764451051977987 * std::sqrt(2.5) / std::sqrt(5.0), 1e-12);
   EXPECT_EQ(estimate_mean({4.0}).ci95, 0.0);
+}
+
+TEST(BatchMeans, OverlappingIntervalOfKnownParts) {
+  // Batches of two: 1.5, 2.5, 3.5, 4.5, 5.5 about the mean 3.5, sum of squares 10; variance
+  // of the mean 2 x 10 / (5 x 4) = 1; 1.5 x (6 / 2 - 1) = 3 degrees of freedom.
+  const MeanEstimate e = estimate_mean_overlapping({1, 2, 3, 4, 5, 6}, 2);
+  EXPECT_DOUBLE_EQ(e.mean, 3.5);
+  EXPECT_EQ(e.batches, 3);
+  EXPECT_NEAR(e.ci95, 3.1824463052837078, 1e-12); // t(0.975, 3)
+  EXPECT_EQ(estimate_mean_overlapping({1, 2, 3, 4, 5, 6}, 4).ci95, 0.0); // one batch
+}
+
+// A component that repeats with the batch length (the lifters passing) averages out of every
+// overlapping batch, so it adds nothing to the interval, although it dominates the parts.
+TEST(BatchMeans, OverlappingBatchesCancelAComponentOfTheBatchPeriod) {
+  std::vector<double> parts;
+  for (int j = 0; j < 6 * 8; ++j)
+    parts.push_back(10.0 + 3.0 * std::sin(2.0 * std::numbers::pi * j / 8.0));
+  const MeanEstimate e = estimate_mean_overlapping(parts, 8);
+  EXPECT_NEAR(e.mean, 10.0, 1e-12);
+  EXPECT_LT(e.ci95, 1e-12);
+  EXPECT_GT(estimate_mean(parts).ci95, 0.5); // treating the parts as independent does not
+}
+
+// On independent normal parts the 95 % interval covers the true mean 95 % of the time; with
+// as few as three batches the degrees of freedom 1.5 (b - 1) err on the safe side.
+TEST(BatchMeans, OverlappingIntervalCoversTheMeanOfIndependentParts) {
+  std::mt19937_64 random(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int trials = 4000;
+  for (const int revolutions : {3, 6, 12}) {
+    int covered = 0;
+    for (int t = 0; t < trials; ++t) {
+      std::vector<double> parts(revolutions * 8);
+      for (double& p : parts)
+        p = normal(random);
+      const MeanEstimate e = estimate_mean_overlapping(parts, 8);
+      covered += std::abs(e.mean) <= e.ci95;
+    }
+    const double coverage = static_cast<double>(covered) / trials;
+    std::printf("%d batches: coverage %.4f\n", revolutions, coverage);
+    EXPECT_GT(coverage, 0.935) << revolutions << " batches";
+    EXPECT_LT(coverage, revolutions > 3 ? 0.965 : 0.985) << revolutions << " batches";
+  }
 }
 
 TEST(Engine, SameSetupGivesBitIdenticalStates) {

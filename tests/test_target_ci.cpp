@@ -24,10 +24,9 @@ TEST(TargetCi, RunStopsAtTheFirstRevolutionWithinTheTarget) {
 
   // Relative half-width after the first n measured revolutions, from the full run.
   auto relative_ci = [&](size_t n) {
-    std::vector<double> power;
-    for (size_t k = 0; k < n; ++k)
-      power.push_back(revolution_power(full.revolutions[k]).dissipation);
-    const MeanEstimate m = estimate_mean(power);
+    const std::vector<RevolutionRecord> first(full.revolutions.begin(),
+                                              full.revolutions.begin() + n);
+    const MeanEstimate m = power_figures(first).dissipation;
     return m.ci95 / std::abs(m.mean);
   };
   const double target = relative_ci(4) * (1.0 + 1e-9);

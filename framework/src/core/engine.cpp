@@ -16,8 +16,10 @@ double grid_extent(const EngineSetup& s, const std::optional<Liner>& liner) {
 }
 
 // Verlet skin as a fraction of the smallest radius: wide enough that the list lasts tens of
-// steps at mill speeds, narrow enough that it holds few pairs that are not in contact.
-constexpr double skin_fraction = 0.2;
+// steps at mill speeds, narrow enough that it holds few pairs that are not in contact. On
+// the standard scene 0.2, 0.35, 0.4 and 0.5 cost within 3 % of each other per step (0.35-0.5
+// slightly less: a pair that does not touch costs only its distance test).
+constexpr double skin_fraction = 0.4;
 
 double skin_of(const Balls& b) {
   return b.size() ? skin_fraction * b.radius.minCoeff() : 0.0;
@@ -29,6 +31,45 @@ double skin_of(const Balls& b) {
 // skin of where it was when that was built) and the liner turns less than half a skin at its
 // outer radius: less than 1.5 skins in the mill frame.
 constexpr double wall_margin_skins = 2.0;
+
+// Carries a contact's history row over from last step (`from`), or zeroes it for a new
+// contact (`from` null). The common widths are written out: for one or two doubles a
+// memmove or memset call costs more than the copy.
+inline void carry_history(const double* from, double* to, size_t width) {
+  switch (width) {
+  case 0:
+    return;
+  case 1:
+    to[0] = from ? from[0] : 0.0;
+    return;
+  case 2:
+    to[0] = from ? from[0] : 0.0;
+    to[1] = from ? from[1] : 0.0;
+    return;
+  default:
+    if (from)
+      std::copy_n(from, width, to);
+    else
+      std::fill_n(to, width, 0.0);
+  }
+}
+
+// Zeroes a history row unless `keep`, without a branch on `keep` for the common widths.
+inline void keep_history_if(bool keep, double* row, size_t width) {
+  switch (width) {
+  case 0:
+    return;
+  case 1:
+    row[0] = keep ? row[0] : 0.0;
+    return;
+  case 2:
+    row[0] = keep ? row[0] : 0.0;
+    row[1] = keep ? row[1] : 0.0;
+    return;
+  default:
+    if (!keep) std::fill_n(row, width, 0.0);
+  }
+}
 
 std::optional<Liner> make_liner(const std::vector<millsim_primitive>& outline, const Balls& b) {
   if (outline.empty()) return std::nullopt;
@@ -111,6 +152,20 @@ void Engine::build_neighbours() {
                                b.mass[i] * b.mass[j] / (b.mass[i] + b.mass[j]),
                                1.0 / std::min(b.radius[i], b.radius[j])};
   }
+  // Each listed pair keeps its contact's history in its own row while the list lasts; the
+  // rows start from last step's contacts, found by a merge (both lists are sorted by (i, j)).
+  const size_t width = pair_batch_.history_width;
+  neighbour_history_.resize(neighbours_.size() * width);
+  size_t old = 0;
+  for (size_t k = 0; k < neighbours_.size(); ++k) {
+    const BallPair p = neighbours_[k];
+    while (old < previous_pairs_.size() && (previous_pairs_[old].i < p.i ||
+                                            (previous_pairs_[old].i == p.i && previous_pairs_[old].j < p.j)))
+      ++old;
+    const bool persists = old < previous_pairs_.size() && previous_pairs_[old] == p;
+    carry_history(persists ? previous_pair_history_.data() + old * width : nullptr,
+                  neighbour_history_.data() + k * width, width);
+  }
 }
 
 bool Engine::wall_list_turned() const {
@@ -136,88 +191,120 @@ void Engine::build_wall_candidates() {
 }
 
 void Engine::ball_ball_forces(double elapsed) {
+  // Raw pointers and local accumulators: the compiler cannot keep a member or an Eigen
+  // array's element in a register across the stores into the batch's double arrays.
   const Balls& b = balls_;
-  pairs_.clear();
-  pair_nx_.clear();
-  pair_ny_.clear();
-  ContactBatchBuffer& batch = pair_batch_;
-  batch.resize(neighbours_.size()); // room for every listed pair; cut to the contacts below
-  const size_t width = batch.history_width;
+  const double* x = b.x.data();
+  const double* y = b.y.data();
+  const double* vx = b.vx.data();
+  const double* vy = b.vy.data();
+  const double* omega = b.omega.data();
+  const double* radius = b.radius.data();
+  const BallPair* listed_pairs = neighbours_.data();
+  const size_t listed = neighbours_.size();
+  const size_t width = pair_batch_.history_width;
+  double* listed_history = neighbour_history_.data();
 
-  // One pass over the Verlet list (sorted by (i, j), so the contacts are too): the contact
-  // test, the law's inputs, and the history carried over by a merge with last step's
-  // sorted contacts.
+  // Which listed pairs touch, without a branch (about half do, so a branch would be
+  // mispredicted often): the slot is always written and the count only advances on a
+  // contact. A pair that does not touch forgets its history.
+  contact_slots_.resize(listed);
+  uint32_t* slot = contact_slots_.data();
   size_t n = 0;
-  size_t old = 0;
-  for (size_t k = 0; k < neighbours_.size(); ++k) {
-    const BallPair p = neighbours_[k];
+  for (size_t k = 0; k < listed; ++k) {
+    const uint32_t i = listed_pairs[k].i;
+    const uint32_t j = listed_pairs[k].j;
+    const double dx = x[i] - x[j];
+    const double dy = y[i] - y[j];
+    const double reach = radius[i] + radius[j];
+    const bool touching = dx * dx + dy * dy < reach * reach;
+    slot[n] = static_cast<uint32_t>(k);
+    n += touching;
+    keep_history_if(touching, listed_history + k * width, width);
+  }
+
+  pairs_.resize(n);
+  pair_nx_.resize(n);
+  pair_ny_.resize(n);
+  ContactBatchBuffer& batch = pair_batch_;
+  batch.resize(n);
+  double* overlap = batch.overlap.data();
+  double* overlap_rate = batch.overlap_rate.data();
+  double* tangential_velocity = batch.tangential_velocity.data();
+  double* relative_spin = batch.relative_spin.data();
+  double* r_eff = batch.r_eff.data();
+  double* m_eff = batch.m_eff.data();
+  double* history = batch.history.data();
+  double max_ratio = max_overlap_ratio_;
+  // The contacts in list order, which is (i, j) order: the law's inputs and the history
+  // rows of the listed pairs.
+  for (size_t c = 0; c < n; ++c) {
+    const uint32_t k = slot[c];
+    const BallPair p = listed_pairs[k];
     const uint32_t i = p.i;
     const uint32_t j = p.j;
-    const double dx = b.x[i] - b.x[j];
-    const double dy = b.y[i] - b.y[j];
-    const double ri = b.radius[i];
-    const double rj = b.radius[j];
-    const double reach = ri + rj;
-    const double dist2 = dx * dx + dy * dy;
-    if (dist2 >= reach * reach) continue;
-    const double dist = std::sqrt(dist2);
+    const double dx = x[i] - x[j];
+    const double dy = y[i] - y[j];
+    const double ri = radius[i];
+    const double rj = radius[j];
+    const double dist = std::sqrt(dx * dx + dy * dy);
     const double inverse_dist = 1.0 / dist;
     const double nx = dist > 0.0 ? dx * inverse_dist : 1.0;
     const double ny = dist > 0.0 ? dy * inverse_dist : 0.0;
     const PairConstants& constants = neighbour_constants_[k];
-    pairs_.push_back(p);
-    pair_nx_.push_back(nx);
-    pair_ny_.push_back(ny);
-    const double dvx = b.vx[i] - b.vx[j];
-    const double dvy = b.vy[i] - b.vy[j];
-    batch.overlap[n] = reach - dist;
-    batch.overlap_rate[n] = -(dvx * nx + dvy * ny);
-    batch.tangential_velocity[n] = -dvx * ny + dvy * nx - (ri * b.omega[i] + rj * b.omega[j]);
-    batch.relative_spin[n] = b.omega[i] - b.omega[j];
-    batch.r_eff[n] = constants.r_eff;
-    batch.m_eff[n] = constants.m_eff;
-    max_overlap_ratio_ =
-        std::max(max_overlap_ratio_, batch.overlap[n] * constants.inverse_min_radius);
-
-    while (
-        old < previous_pairs_.size() &&
-        (previous_pairs_[old].i < i || (previous_pairs_[old].i == i && previous_pairs_[old].j < j)))
-      ++old;
-    double* row = batch.history.data() + n * width;
-    if (old < previous_pairs_.size() && previous_pairs_[old] == p)
-      std::copy_n(previous_pair_history_.data() + old * width, width, row);
-    else
-      std::fill_n(row, width, 0.0);
-    ++n;
+    pairs_[c] = p;
+    pair_nx_[c] = nx;
+    pair_ny_[c] = ny;
+    const double dvx = vx[i] - vx[j];
+    const double dvy = vy[i] - vy[j];
+    overlap[c] = ri + rj - dist;
+    overlap_rate[c] = -(dvx * nx + dvy * ny);
+    tangential_velocity[c] = -dvx * ny + dvy * nx - (ri * omega[i] + rj * omega[j]);
+    relative_spin[c] = omega[i] - omega[j];
+    r_eff[c] = constants.r_eff;
+    m_eff[c] = constants.m_eff;
+    max_ratio = std::max(max_ratio, overlap[c] * constants.inverse_min_radius);
+    carry_history(listed_history + k * width, history + c * width, width);
   }
-  batch.resize(n);
+  max_overlap_ratio_ = max_ratio;
 
   millsim_contact_batch view = batch.view(elapsed);
   if (n > 0) ball_ball_->evaluate(view);
 
+  double* fx = fx_.data();
+  double* fy = fy_.data();
+  double* torque = torque_.data();
   auto& ledger = ledger_.dissipated[ball_ball];
+  double normal = ledger[normal_damping];
+  double tangential = ledger[tangential_damping];
+  double slip = ledger[friction_slip];
   double output_sum = 0.0; // non-finite when any output is
   for (size_t c = 0; c < n; ++c) {
     const uint32_t i = pairs_[c].i;
     const uint32_t j = pairs_[c].j;
-    const double fn = batch.force_normal[c];
-    const double ft = batch.force_tangential[c];
+    const double fn = view.force_normal[c];
+    const double ft = view.force_tangential[c];
+    const double rolling = view.torque_rolling[c];
     const double nx = pair_nx_[c];
     const double ny = pair_ny_[c];
-    const double fx = fn * nx - ft * ny; // F = F_n n + F_t t, t = (-n_y, n_x)
-    const double fy = fn * ny + ft * nx;
-    fx_[i] += fx;
-    fy_[i] += fy;
-    fx_[j] -= fx;
-    fy_[j] -= fy;
-    torque_[i] += -b.radius[i] * ft + batch.torque_rolling[c];
-    torque_[j] += -b.radius[j] * ft - batch.torque_rolling[c];
-    ledger[normal_damping] += batch.work_normal_damping[c];
-    ledger[tangential_damping] += batch.work_tangential_damping[c];
-    ledger[friction_slip] += batch.work_friction_slip[c];
-    output_sum += fn + ft + batch.torque_rolling[c] + batch.work_normal_damping[c] +
-                  batch.work_tangential_damping[c] + batch.work_friction_slip[c];
+    const double fcx = fn * nx - ft * ny; // F = F_n n + F_t t, t = (-n_y, n_x)
+    const double fcy = fn * ny + ft * nx;
+    fx[i] += fcx;
+    fy[i] += fcy;
+    fx[j] -= fcx;
+    fy[j] -= fcy;
+    torque[i] += -radius[i] * ft + rolling;
+    torque[j] += -radius[j] * ft - rolling;
+    normal += view.work_normal_damping[c];
+    tangential += view.work_tangential_damping[c];
+    slip += view.work_friction_slip[c];
+    output_sum += fn + ft + rolling + view.work_normal_damping[c] +
+                  view.work_tangential_damping[c] + view.work_friction_slip[c];
+    carry_history(history + c * width, listed_history + slot[c] * width, width);
   }
+  ledger[normal_damping] = normal;
+  ledger[tangential_damping] = tangential;
+  ledger[friction_slip] = slip;
   check_law_output(output_sum, *ball_ball_, "ball-ball");
   std::swap(previous_pairs_, pairs_);
   previous_pair_history_.swap(batch.history);

@@ -131,6 +131,9 @@ private:
     double r_eff, m_eff, inverse_min_radius;
   };
   std::vector<PairConstants> neighbour_constants_;
+  // The history of each listed pair's contact (zero while it does not touch), list order.
+  std::vector<double> neighbour_history_;
+  std::vector<uint32_t> contact_slots_; // list index of each contact of this step
   std::vector<BallPair> pairs_, previous_pairs_;
   ContactBatchBuffer pair_batch_;
   std::vector<double> pair_nx_, pair_ny_;

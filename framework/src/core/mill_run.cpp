@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace millsim {
 
@@ -24,10 +26,25 @@ bool power_precise_enough(const RunSchedule& s, const std::vector<RevolutionReco
   if (s.target_ci <= 0.0) return false;
   std::vector<double> power;
   for (const auto& r : done)
-    if (r.measured) power.push_back(r.energy.dissipated_total() / (r.t_end - r.t_begin));
-  if (power.size() < static_cast<size_t>(target_ci_min_revolutions)) return false;
-  const MeanEstimate m = estimate_mean(power);
+    if (r.measured)
+      for (const RevolutionPart& p : r.parts)
+        power.push_back(p.dissipated / p.duration);
+  if (power.size() < static_cast<size_t>(target_ci_min_revolutions * parts_per_revolution))
+    return false;
+  const MeanEstimate m = estimate_mean_overlapping(power, parts_per_revolution);
   return m.ci95 <= s.target_ci * std::abs(m.mean);
+}
+
+void start_part(const Engine& engine, RunState& state) {
+  state.part_start_ledger = engine.ledger();
+  state.part_start_time = engine.time();
+}
+
+void end_part(const Engine& engine, RunState& state) {
+  const EnergyLedger done = engine.ledger() - state.part_start_ledger;
+  state.parts[state.parts_done++] = {done.dissipated_total(), done.liner_work,
+                                     engine.time() - state.part_start_time};
+  start_part(engine, state);
 }
 
 } // namespace
@@ -48,6 +65,14 @@ RunOutcome run_mill(Engine& engine, const RunSchedule& s, RunState& state,
   const double end_time =
       static_cast<double>(settle_steps) * dt + total_revolutions * revolution_time;
   auto revolution_end = [&](int rev) { return revolution_end_step(s, dt, rev); };
+  // Step at which part `k` (1-based) of revolution `rev` ends.
+  auto part_end = [&](int rev, int k) {
+    const uint64_t begin = revolution_end(rev - 1);
+    return begin + (revolution_end(rev) - begin) * k / parts_per_revolution;
+  };
+  if (revolution_end(1) - revolution_end(0) < static_cast<uint64_t>(parts_per_revolution))
+    throw std::invalid_argument("a revolution must take at least parts_per_revolution = " +
+                                std::to_string(parts_per_revolution) + " time steps");
   // The energy balance is watched from where this call starts (a resumed run: from the
   // resume point).
   const EnergyWatch energy(engine);
@@ -81,10 +106,13 @@ RunOutcome run_mill(Engine& engine, const RunSchedule& s, RunState& state,
       state.revolution_start_ledger = engine.ledger();
       state.revolution_start_time = engine.time();
       state.overlap_ratio = 0.0;
+      state.parts_done = 0;
+      start_part(engine, state);
     }
     while (engine.steps() < revolution_end(rev)) {
       engine.step();
       look();
+      if (engine.steps() == part_end(rev, state.parts_done + 1)) end_part(engine, state);
       if (engine.steps() % check_interval == 0) {
         check(engine, energy);
         state.overlap_ratio = std::max(state.overlap_ratio, engine.take_max_overlap_ratio());
@@ -99,8 +127,10 @@ RunOutcome run_mill(Engine& engine, const RunSchedule& s, RunState& state,
                                   state.revolution_start_time,
                                   engine.time(),
                                   engine.ledger() - state.revolution_start_ledger,
-                                  state.overlap_ratio};
+                                  state.overlap_ratio,
+                                  state.parts};
     state.revolutions.push_back(record);
+    state.parts_done = 0;
     if (control.revolution) control.revolution(record);
     if (control.revolution_state) control.revolution_state(state);
     if (power_precise_enough(s, state.revolutions)) return RunOutcome::finished;

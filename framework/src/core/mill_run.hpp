@@ -6,6 +6,7 @@
 #include "core/energy_ledger.hpp"
 #include "core/engine.hpp"
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -24,6 +25,16 @@ struct RunSchedule {
 
 inline constexpr int target_ci_min_revolutions = 3;
 
+// Each revolution is also recorded in this many parts of (nearly) equal step counts, so that
+// the power's interval can come from overlapping one-revolution batches (batch_means.hpp).
+inline constexpr int parts_per_revolution = 8;
+
+struct RevolutionPart {
+  double dissipated; // in all contacts [J]
+  double liner_work; // done by the liner on the charge [J]
+  double duration;   // [s]
+};
+
 struct RevolutionRecord {
   int index;           // 1-based, counted from the start of turning
   bool measured;       // false for the discarded settling revolutions
@@ -31,6 +42,7 @@ struct RevolutionRecord {
   double t_end;        // [s]
   EnergyLedger energy; // what happened during this revolution
   double max_overlap_ratio;
+  std::array<RevolutionPart, parts_per_revolution> parts; // the same, part by part
 };
 
 // What the protocol knows beyond the engine's state; with the engine's state it is
@@ -40,6 +52,10 @@ struct RunState {
   EnergyLedger revolution_start_ledger;      // of the revolution in progress
   double revolution_start_time = 0.0;        // [s]
   double overlap_ratio = 0.0;                // largest so far in the revolution in progress
+  std::array<RevolutionPart, parts_per_revolution> parts{}; // of the revolution in progress
+  int parts_done = 0;                                       // of those
+  EnergyLedger part_start_ledger;                           // of the part in progress
+  double part_start_time = 0.0;                             // [s]
 };
 
 struct RunProgress {

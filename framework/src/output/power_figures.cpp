@@ -29,8 +29,10 @@ PowerFigures power_figures(const std::vector<RevolutionRecord>& revolutions) {
     if (!r.measured) continue;
     ++measured;
     const RevolutionPower p = revolution_power(r);
-    dissipation.push_back(p.dissipation);
-    torque.push_back(p.torque);
+    for (const RevolutionPart& part : r.parts) {
+      dissipation.push_back(part.dissipated / part.duration);
+      torque.push_back(part.liner_work / part.duration);
+    }
     for (int c = 0; c < pair_class_count; ++c)
       f.by_class[c] += p.by_class[c];
     for (int m = 0; m < dissipation_mode_count; ++m)
@@ -41,8 +43,8 @@ PowerFigures power_figures(const std::vector<RevolutionRecord>& revolutions) {
     v /= std::max(measured, 1);
   for (auto& v : f.by_mode)
     v /= std::max(measured, 1);
-  f.dissipation = estimate_mean(dissipation);
-  f.torque = estimate_mean(torque);
+  f.dissipation = estimate_mean_overlapping(dissipation, parts_per_revolution);
+  f.torque = estimate_mean_overlapping(torque, parts_per_revolution);
   return f;
 }
 

@@ -20,8 +20,10 @@ struct RevolutionPower {
 RevolutionPower revolution_power(const RevolutionRecord& r);
 
 struct PowerFigures {
-  MeanEstimate dissipation;                             // slice [W], over measured revolutions
-  MeanEstimate torque;                                  // slice [W]
+  // Slice [W], over the measured revolutions; the intervals from overlapping one-revolution
+  // batches of revolution parts (estimate_mean_overlapping).
+  MeanEstimate dissipation;
+  MeanEstimate torque; // slice [W]
   std::array<double, pair_class_count> by_class{};      // slice means [W]
   std::array<double, dissipation_mode_count> by_mode{}; // slice means [W]
   double max_overlap_ratio = 0.0;

@@ -7,7 +7,7 @@ namespace millsim {
 namespace {
 
 constexpr std::string_view magic = "millsim checkpoint";
-constexpr uint32_t format_version = 1;
+constexpr uint32_t format_version = 2; // 2: revolutions in parts
 
 } // namespace
 
@@ -23,6 +23,10 @@ std::string encode_checkpoint(const Engine& engine, const RunState& state,
   out.put(state.revolution_start_ledger);
   out.put(state.revolution_start_time);
   out.put(state.overlap_ratio);
+  out.put(state.parts);
+  out.put(state.parts_done);
+  out.put(state.part_start_ledger);
+  out.put(state.part_start_time);
   engine.save(out);
   return out.bytes();
 }
@@ -45,6 +49,12 @@ double decode_checkpoint(std::string_view bytes, std::string_view scene_text, En
     state.revolution_start_ledger = in.get<EnergyLedger>();
     state.revolution_start_time = in.get<double>();
     state.overlap_ratio = in.get<double>();
+    state.parts = in.get<decltype(state.parts)>();
+    state.parts_done = in.get<int>();
+    state.part_start_ledger = in.get<EnergyLedger>();
+    state.part_start_time = in.get<double>();
+    if (state.parts_done < 0 || state.parts_done >= parts_per_revolution)
+      throw CheckpointError("holds a revolution part count out of range");
     engine.restore(in);
     if (!in.at_end()) throw CheckpointError("has trailing data");
     return wall_s;
