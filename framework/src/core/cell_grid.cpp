@@ -48,22 +48,35 @@ void CellGrid::overlapping_pairs(const double* x, const double* y, const double*
     cell_start_[c] = cell_start_[c - 1];
   cell_start_[0] = 0;
 
+  // The three cells of a row of the neighbourhood are adjacent in balls_by_cell_, so each row
+  // is one range. Candidates are collected without a branch on the distance test (a branch
+  // would be mispredicted often) and sorted by insertion: there are only a few per ball.
+  candidates_.resize(n);
+  uint32_t* found = candidates_.data();
   for (uint32_t i = 0; i < n; ++i) {
     const int cx = static_cast<int>(cell_of_ball_[i] % cells_per_side_);
     const int cy = static_cast<int>(cell_of_ball_[i] / cells_per_side_);
-    candidates_.clear();
+    const int gx_first = std::max(cx - 1, 0);
+    const int gx_last = std::min(cx + 1, cells_per_side_ - 1);
+    size_t count = 0;
     for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, cells_per_side_ - 1); ++gy) {
-      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, cells_per_side_ - 1); ++gx) {
-        const uint32_t c = gy * cells_per_side_ + gx;
-        for (uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          const uint32_t j = balls_by_cell_[k];
-          if (j > i && overlap(x, y, radius, i, j)) candidates_.push_back(j);
-        }
+      const uint32_t row = static_cast<uint32_t>(gy * cells_per_side_);
+      const uint32_t end = cell_start_[row + gx_last + 1];
+      for (uint32_t k = cell_start_[row + gx_first]; k < end; ++k) {
+        const uint32_t j = balls_by_cell_[k];
+        found[count] = j;
+        count += static_cast<size_t>(j > i) & static_cast<size_t>(overlap(x, y, radius, i, j));
       }
     }
-    std::sort(candidates_.begin(), candidates_.end());
-    for (const uint32_t j : candidates_)
-      out.push_back({i, j});
+    for (size_t a = 1; a < count; ++a) {
+      const uint32_t j = found[a];
+      size_t b = a;
+      for (; b > 0 && found[b - 1] > j; --b)
+        found[b] = found[b - 1];
+      found[b] = j;
+    }
+    for (size_t a = 0; a < count; ++a)
+      out.push_back({i, found[a]});
   }
 }
 

@@ -13,7 +13,7 @@ struct ContactBatchBuffer {
   std::vector<double> overlap, overlap_rate, tangential_velocity, relative_spin, r_eff, m_eff;
   std::vector<double> force_normal, force_tangential, torque_rolling;
   std::vector<double> work_normal_damping, work_tangential_damping, work_friction_slip;
-  std::vector<double> history; // exactly size() x history_width
+  std::vector<double> history; // exactly size() x history_width; rows resize() adds are zero
   size_t history_width = 0;
 
   void resize(size_t n) {

@@ -136,7 +136,8 @@ void Engine::compute_forces(double elapsed) {
 bool Engine::neighbours_stale() const {
   if (x_at_build_.size() != balls_.size()) return true;
   const double limit = 0.25 * skin_ * skin_; // (skin / 2)^2
-  return ((balls_.x - x_at_build_).square() + (balls_.y - y_at_build_).square() > limit).any();
+  // maxCoeff() is vectorised, any() of the comparison is not.
+  return ((balls_.x - x_at_build_).square() + (balls_.y - y_at_build_).square()).maxCoeff() > limit;
 }
 
 void Engine::build_neighbours() {
@@ -145,12 +146,15 @@ void Engine::build_neighbours() {
   x_at_build_ = b.x;
   y_at_build_ = b.y;
   neighbour_constants_.resize(neighbours_.size());
+  neighbour_reach_squared_.resize(neighbours_.size());
   for (size_t k = 0; k < neighbours_.size(); ++k) {
     const uint32_t i = neighbours_[k].i;
     const uint32_t j = neighbours_[k].j;
     neighbour_constants_[k] = {b.radius[i] * b.radius[j] / (b.radius[i] + b.radius[j]),
                                b.mass[i] * b.mass[j] / (b.mass[i] + b.mass[j]),
                                1.0 / std::min(b.radius[i], b.radius[j])};
+    const double reach = b.radius[i] + b.radius[j];
+    neighbour_reach_squared_[k] = reach * reach;
   }
   // Each listed pair keeps its contact's history in its own row while the list lasts; the
   // rows start from last step's contacts, found by a merge (both lists are sorted by (i, j)).
@@ -191,6 +195,19 @@ void Engine::build_wall_candidates() {
 }
 
 void Engine::ball_ball_forces(double elapsed) {
+  switch (pair_batch_.history_width) {
+  case 0:
+    return ball_ball_forces_of_width<0>(elapsed);
+  case 1:
+    return ball_ball_forces_of_width<1>(elapsed);
+  case 2:
+    return ball_ball_forces_of_width<2>(elapsed);
+  default:
+    return ball_ball_forces_of_width<any_width>(elapsed);
+  }
+}
+
+template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
   // Raw pointers and local accumulators: the compiler cannot keep a member or an Eigen
   // array's element in a register across the stores into the batch's double arrays.
   const Balls& b = balls_;
@@ -202,7 +219,8 @@ void Engine::ball_ball_forces(double elapsed) {
   const double* radius = b.radius.data();
   const BallPair* listed_pairs = neighbours_.data();
   const size_t listed = neighbours_.size();
-  const size_t width = pair_batch_.history_width;
+  const size_t width = Width == any_width ? pair_batch_.history_width : Width;
+  const double* reach_squared = neighbour_reach_squared_.data();
   double* listed_history = neighbour_history_.data();
 
   // Which listed pairs touch, without a branch (about half do, so a branch would be
@@ -216,8 +234,7 @@ void Engine::ball_ball_forces(double elapsed) {
     const uint32_t j = listed_pairs[k].j;
     const double dx = x[i] - x[j];
     const double dy = y[i] - y[j];
-    const double reach = radius[i] + radius[j];
-    const bool touching = dx * dx + dy * dy < reach * reach;
+    const bool touching = dx * dx + dy * dy < reach_squared[k];
     slot[n] = static_cast<uint32_t>(k);
     n += touching;
     keep_history_if(touching, listed_history + k * width, width);
@@ -315,7 +332,6 @@ void Engine::ball_liner_forces(double elapsed) {
   const double cos_a = std::cos(mill_angle_);
   const double sin_a = std::sin(mill_angle_);
   ContactBatchBuffer& batch = wall_batch_;
-  const size_t width = batch.history_width;
   walls_.clear();
   batch.resize(0);
 
@@ -337,48 +353,27 @@ void Engine::ball_liner_forces(double elapsed) {
       ++old_end;
     if (touches_.empty()) continue;
     const size_t first = walls_.size();
-    for (const LinerTouch& t : touches_) {
-      const size_t c = walls_.size();
-      const double cx = cos_a * t.px - sin_a * t.py;
-      const double cy = sin_a * t.px + cos_a * t.py;
-      const double nx = cos_a * t.nx - sin_a * t.ny;
-      const double ny = sin_a * t.nx + cos_a * t.ny;
-      walls_.push_back({i, t.feature, t.surface, cx, cy, nx, ny});
-      batch.resize(c + 1);
+    batch.resize(first + touches_.size());
+    for (size_t t = 0; t < touches_.size(); ++t) {
+      const LinerTouch& touch = touches_[t];
+      const size_t c = first + t;
+      const double cx = cos_a * touch.px - sin_a * touch.py;
+      const double cy = sin_a * touch.px + cos_a * touch.py;
+      const double nx = cos_a * touch.nx - sin_a * touch.ny;
+      const double ny = sin_a * touch.nx + cos_a * touch.ny;
+      walls_.push_back({i, touch.feature, touch.surface, cx, cy, nx, ny});
       // Relative velocity of the ball against the liner surface, omega_mill z x c.
       const double dvx = b.vx[i] + mill_omega_ * cy;
       const double dvy = b.vy[i] - mill_omega_ * cx;
-      batch.overlap[c] = t.overlap;
+      batch.overlap[c] = touch.overlap;
       batch.overlap_rate[c] = -(dvx * nx + dvy * ny);
       batch.tangential_velocity[c] = -dvx * ny + dvy * nx - ri * b.omega[i];
       batch.relative_spin[c] = b.omega[i] - mill_omega_;
       batch.r_eff[c] = ri;
       batch.m_eff[c] = b.mass[i];
-      max_overlap_ratio_ = std::max(max_overlap_ratio_, t.overlap / ri);
-      std::fill_n(batch.history.data() + c * width, width, 0.0);
+      max_overlap_ratio_ = std::max(max_overlap_ratio_, touch.overlap / ri);
     }
-    // Carry histories over: first every contact on the same feature as last step, then the
-    // rest from a neighbouring feature the ball slid from. In one pass, a new contact (a
-    // lifter face) could take the history of a neighbour that persists (the shell under it).
-    claimed_.assign(old_end - old_begin, 0);
-    matched_.assign(walls_.size() - first, 0);
-    for (const bool same_feature : {true, false}) {
-      for (size_t c = first; c < walls_.size(); ++c) {
-        if (matched_[c - first]) continue;
-        for (size_t k = old_begin; k < old_end; ++k) {
-          const int32_t before = previous_walls_[k].feature;
-          const int32_t now = walls_[c].feature;
-          if (claimed_[k - old_begin] ||
-              !(same_feature ? before == now : liner_->adjacent(before, now)))
-            continue;
-          claimed_[k - old_begin] = 1;
-          matched_[c - first] = 1;
-          std::copy_n(previous_wall_history_.data() + k * width, width,
-                      batch.history.data() + c * width);
-          break;
-        }
-      }
-    }
+    carry_wall_histories(first, old_begin, old_end);
   }
 
   const size_t n = walls_.size();
@@ -409,6 +404,40 @@ void Engine::ball_liner_forces(double elapsed) {
   ledger_.liner_work += mill_omega_ * liner_torque * elapsed;
   std::swap(previous_walls_, walls_);
   previous_wall_history_.swap(batch.history);
+}
+
+// Carries last step's liner contacts of one ball, previous_walls_[old_begin, old_end), over to
+// its contacts of this step, walls_[first, end): first every contact on the same feature as
+// last step, then the rest from a neighbouring feature the ball slid from. In one pass, a new
+// contact (a lifter face) could take the history of a neighbour that persists (the shell under
+// it). A contact that takes no history keeps the zeros the batch was grown with.
+void Engine::carry_wall_histories(size_t first, size_t old_begin, size_t old_end) {
+  const size_t width = wall_batch_.history_width;
+  double* history = wall_batch_.history.data();
+  if (old_begin == old_end) return;
+  if (old_end - old_begin == 1 && walls_.size() - first == 1 && // the common case
+      previous_walls_[old_begin].feature == walls_[first].feature) {
+    std::copy_n(previous_wall_history_.data() + old_begin * width, width, history + first * width);
+    return;
+  }
+  claimed_.assign(old_end - old_begin, 0);
+  matched_.assign(walls_.size() - first, 0);
+  for (const bool same_feature : {true, false}) {
+    for (size_t c = first; c < walls_.size(); ++c) {
+      if (matched_[c - first]) continue;
+      for (size_t k = old_begin; k < old_end; ++k) {
+        const int32_t before = previous_walls_[k].feature;
+        const int32_t now = walls_[c].feature;
+        if (claimed_[k - old_begin] ||
+            !(same_feature ? before == now : liner_->adjacent(before, now)))
+          continue;
+        claimed_[k - old_begin] = 1;
+        matched_[c - first] = 1;
+        std::copy_n(previous_wall_history_.data() + k * width, width, history + c * width);
+        break;
+      }
+    }
+  }
 }
 
 void Engine::check_law_output(double output_sum, const ContactModel& law,

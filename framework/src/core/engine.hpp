@@ -11,6 +11,7 @@
 #include "plugins/contact_model.hpp"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -94,9 +95,14 @@ private:
   void compute_forces(double elapsed);
   void build_neighbours();
   void ball_ball_forces(double elapsed);
+  // ball_ball_forces for a law whose history is `Width` doubles wide, known at compile time
+  // for the common widths (any_width: read from the batch).
+  static constexpr size_t any_width = SIZE_MAX;
+  template <size_t Width> void ball_ball_forces_of_width(double elapsed);
   bool wall_list_turned() const;
   void build_wall_candidates();
   void ball_liner_forces(double elapsed);
+  void carry_wall_histories(size_t first, size_t old_begin, size_t old_end);
   void kick(double half_dt);
   // Throws InstabilityError when a batch's outputs summed to a non-finite number.
   void check_law_output(double output_sum, const ContactModel& law, const char* pair_class) const;
@@ -131,6 +137,7 @@ private:
     double r_eff, m_eff, inverse_min_radius;
   };
   std::vector<PairConstants> neighbour_constants_;
+  std::vector<double> neighbour_reach_squared_; // (r_i + r_j)^2 of each listed pair [m^2]
   // The history of each listed pair's contact (zero while it does not touch), list order.
   std::vector<double> neighbour_history_;
   std::vector<uint32_t> contact_slots_; // list index of each contact of this step

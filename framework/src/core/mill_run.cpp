@@ -109,16 +109,21 @@ RunOutcome run_mill(Engine& engine, const RunSchedule& s, RunState& state,
       state.parts_done = 0;
       start_part(engine, state);
     }
-    while (engine.steps() < revolution_end(rev)) {
+    const uint64_t end = revolution_end(rev);
+    uint64_t next_part_end = part_end(rev, state.parts_done + 1);
+    while (engine.steps() < end) {
       engine.step();
       look();
-      if (engine.steps() == part_end(rev, state.parts_done + 1)) end_part(engine, state);
+      if (engine.steps() == next_part_end) {
+        end_part(engine, state);
+        next_part_end = part_end(rev, state.parts_done + 1);
+      }
       if (engine.steps() % check_interval == 0) {
         check(engine, energy);
         state.overlap_ratio = std::max(state.overlap_ratio, engine.take_max_overlap_ratio());
         report(rev - 1, true);
       }
-      if (engine.steps() < revolution_end(rev) && stop_requested()) return RunOutcome::stopped;
+      if (engine.steps() < end && stop_requested()) return RunOutcome::stopped;
     }
     check(engine, energy);
     state.overlap_ratio = std::max(state.overlap_ratio, engine.take_max_overlap_ratio());
