@@ -95,21 +95,68 @@ Engine::Engine(EngineSetup setup)
   compute_forces(0.0); // forces of the initial state: no time passes, nothing is dissipated
 }
 
-void Engine::kick(double half_dt) {
-  balls_.vx += half_dt * (fx_ * inverse_mass_ + gravity_[0]);
-  balls_.vy += half_dt * (fy_ * inverse_mass_ + gravity_[1]);
-  balls_.omega += half_dt * torque_ * inverse_inertia_;
+namespace {
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define MILLSIM_WIDEST_VECTORS __attribute__((target_clones("avx2", "default")))
+#else
+#define MILLSIM_WIDEST_VECTORS
+#endif
+
+// Half a kick, v += h (F / m + g) and omega += h T / I, and for kick_and_drift then the
+// drift x += dt v: one pass over the arrays. The restrict parameters let the compiler
+// vectorise the loops, and each clone uses the widest vectors of the machine it runs on. The
+// arithmetic is the same element by element in every clone (AVX2 without FMA), so the
+// results are too.
+MILLSIM_WIDEST_VECTORS void
+kick_and_drift(size_t n, double h, double gx, double gy, double dt, double* __restrict vx,
+               double* __restrict vy, double* __restrict omega, double* __restrict x,
+               double* __restrict y, const double* __restrict fx, const double* __restrict fy,
+               const double* __restrict torque, const double* __restrict inverse_mass,
+               const double* __restrict inverse_inertia) {
+  for (size_t i = 0; i < n; ++i) {
+    vx[i] += h * (fx[i] * inverse_mass[i] + gx);
+    vy[i] += h * (fy[i] * inverse_mass[i] + gy);
+    omega[i] += h * torque[i] * inverse_inertia[i];
+    x[i] += dt * vx[i];
+    y[i] += dt * vy[i];
+  }
+}
+
+MILLSIM_WIDEST_VECTORS void
+kick_only(size_t n, double h, double gx, double gy, double* __restrict vx, double* __restrict vy,
+          double* __restrict omega, const double* __restrict fx, const double* __restrict fy,
+          const double* __restrict torque, const double* __restrict inverse_mass,
+          const double* __restrict inverse_inertia) {
+  for (size_t i = 0; i < n; ++i) {
+    vx[i] += h * (fx[i] * inverse_mass[i] + gx);
+    vy[i] += h * (fy[i] * inverse_mass[i] + gy);
+    omega[i] += h * torque[i] * inverse_inertia[i];
+  }
+}
+
+} // namespace
+
+void Engine::kick(double half_dt, bool drift) {
+  Balls& b = balls_;
+  const auto n = static_cast<size_t>(b.size());
+  if (drift)
+    kick_and_drift(n, half_dt, gravity_[0], gravity_[1], dt_, b.vx.data(), b.vy.data(),
+                   b.omega.data(), b.x.data(), b.y.data(), fx_.data(), fy_.data(), torque_.data(),
+                   inverse_mass_.data(), inverse_inertia_.data());
+  else
+    kick_only(n, half_dt, gravity_[0], gravity_[1], b.vx.data(), b.vy.data(), b.omega.data(),
+              fx_.data(), fy_.data(), torque_.data(), inverse_mass_.data(),
+              inverse_inertia_.data());
 }
 
 void Engine::step() {
-  kick(0.5 * dt_);
-  balls_.x += dt_ * balls_.vx;
-  balls_.y += dt_ * balls_.vy;
+  kick(0.5 * dt_, true);
   mill_angle_ += mill_omega_ * dt_;
   time_ += dt_;
   ++steps_;
   compute_forces(dt_);
-  kick(0.5 * dt_);
+  kick(0.5 * dt_, false);
   if (observer_) notify_observer();
 }
 

@@ -103,7 +103,8 @@ private:
   void build_wall_candidates();
   void ball_liner_forces(double elapsed);
   void carry_wall_histories(size_t first, size_t old_begin, size_t old_end);
-  void kick(double half_dt);
+  // Half a kick of the velocities, then with `drift` the drift of the positions by dt.
+  void kick(double half_dt, bool drift);
   // Throws InstabilityError when a batch's outputs summed to a non-finite number.
   void check_law_output(double output_sum, const ContactModel& law, const char* pair_class) const;
 
