@@ -40,6 +40,10 @@ find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
+# Neither flag changes a result: sqrt need not set errno, and floating-point operations may
+# be computed speculatively (which lets the compiler turn short branches into selects).
+add_compile_options(-fno-math-errno -fno-trapping-math)
+
 add_library(millsim_warnings INTERFACE)
 target_compile_options(millsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wconversion -Wno-sign-conversion
