@@ -42,7 +42,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # Neither flag changes a result: sqrt need not set errno, and floating-point operations may
 # be computed speculatively (which lets the compiler turn short branches into selects).
-add_compile_options(-fno-math-errno -fno-trapping-math)
+add_compile_options($<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>
+                    $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
 
 add_library(millsim_warnings INTERFACE)
 target_compile_options(millsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

@@ -14,6 +14,11 @@ function(millsim_add_plugin name)
   if(TARGET millsim_warnings)
     target_link_libraries(${name} PRIVATE millsim_warnings)
   endif()
+  # Neither flag changes a result; they let the compiler turn the law's branches into selects
+  # and vectorise the SDK's batch loop (sqrt need not set errno, and floating-point operations
+  # may be computed speculatively).
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>
+                                         $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
   if(MILLSIM_FUZZ)
     # libFuzzer keeps pointers to coverage counters; a plugin is unloaded after each input.
     target_compile_options(${name} PRIVATE -fno-sanitize=fuzzer-no-link)

@@ -69,7 +69,8 @@ typedef struct millsim_history_spec {
 } millsim_history_spec;
 
 /* A batch of contacts of one law and one material pair, structure of arrays. Every input
- * and output array holds `count` entries. The law must write every output entry. */
+ * and output array holds `count` entries, and no two arrays overlap. The law must write
+ * every output entry. */
 typedef struct millsim_contact_batch {
   size_t count;
   double dt; /* time step [s] */

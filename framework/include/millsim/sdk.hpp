@@ -36,6 +36,15 @@ namespace millsim::sdk {
 
 inline constexpr double unbounded = std::numeric_limits<double>::infinity();
 
+// On x86-64 with GCC or clang, the batch loop is compiled twice and the loader picks the
+// AVX2 copy where the processor has it. AVX2 without FMA computes every contact with the
+// same operations as the generic copy, so the results do not depend on the machine.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define MILLSIM_SDK_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define MILLSIM_SDK_VECTOR_CLONES
+#endif
+
 // One contact as a law sees it (see plugin_api.h for the conventions).
 struct ContactInput {
   double overlap;             // delta_n [m]
@@ -113,23 +122,58 @@ template <class Law> struct ContactLawAdapter {
   static void evaluate(const double* prepared, millsim_contact_batch* b) {
     Prepared p;
     std::memcpy(&p, prepared, sizeof(Prepared));
-    for (size_t c = 0; c < b->count; ++c) {
-      const ContactInput in{b->overlap[c],
-                            b->overlap_rate[c],
-                            b->tangential_velocity[c],
-                            b->relative_spin[c],
-                            b->r_eff[c],
-                            b->m_eff[c],
-                            b->dt};
-      ContactOutput out;
-      Law::force(p, in, b->history + c * b->history_stride, out);
-      b->force_normal[c] = out.force_normal;
-      b->force_tangential[c] = out.force_tangential;
-      b->torque_rolling[c] = out.torque_rolling;
-      b->work_normal_damping[c] = out.work_normal_damping;
-      b->work_tangential_damping[c] = out.work_tangential_damping;
-      b->work_friction_slip[c] = out.work_friction_slip;
+    if (b->history_stride == history_count<Law>()) { // rows back to back, as the host sends
+      evaluate_packed(p, b->count, b->dt, b->overlap, b->overlap_rate, b->tangential_velocity,
+                      b->relative_spin, b->r_eff, b->m_eff, b->history, b->force_normal,
+                      b->force_tangential, b->torque_rolling, b->work_normal_damping,
+                      b->work_tangential_damping, b->work_friction_slip);
+      return;
     }
+    for (size_t c = 0; c < b->count; ++c)
+      evaluate_one(p, c, b->dt, b->overlap, b->overlap_rate, b->tangential_velocity,
+                   b->relative_spin, b->r_eff, b->m_eff, b->history + c * b->history_stride,
+                   b->force_normal, b->force_tangential, b->torque_rolling,
+                   b->work_normal_damping, b->work_tangential_damping, b->work_friction_slip);
+  }
+
+  // Contact c of the batch, whose history row is `history`.
+  static void evaluate_one(const Prepared& p, size_t c, double dt, const double* overlap,
+                           const double* overlap_rate, const double* tangential_velocity,
+                           const double* relative_spin, const double* r_eff,
+                           const double* m_eff, double* history, double* force_normal,
+                           double* force_tangential, double* torque_rolling,
+                           double* work_normal_damping, double* work_tangential_damping,
+                           double* work_friction_slip) {
+    const ContactInput in{overlap[c], overlap_rate[c], tangential_velocity[c], relative_spin[c],
+                          r_eff[c],   m_eff[c],        dt};
+    ContactOutput out;
+    Law::force(p, in, history, out);
+    force_normal[c] = out.force_normal;
+    force_tangential[c] = out.force_tangential;
+    torque_rolling[c] = out.torque_rolling;
+    work_normal_damping[c] = out.work_normal_damping;
+    work_tangential_damping[c] = out.work_tangential_damping;
+    work_friction_slip[c] = out.work_friction_slip;
+  }
+
+  // The batch loop with every array restrict (the host's arrays never overlap) and the
+  // history rows at a stride known here: the compiler can then turn the law's branches
+  // into selects and compute several contacts at once.
+  MILLSIM_SDK_VECTOR_CLONES static void
+  evaluate_packed(const Prepared& p, size_t count, double dt, const double* __restrict overlap,
+                  const double* __restrict overlap_rate,
+                  const double* __restrict tangential_velocity,
+                  const double* __restrict relative_spin, const double* __restrict r_eff,
+                  const double* __restrict m_eff, double* __restrict history,
+                  double* __restrict force_normal, double* __restrict force_tangential,
+                  double* __restrict torque_rolling, double* __restrict work_normal_damping,
+                  double* __restrict work_tangential_damping,
+                  double* __restrict work_friction_slip) {
+    for (size_t c = 0; c < count; ++c)
+      evaluate_one(p, c, dt, overlap, overlap_rate, tangential_velocity, relative_spin, r_eff,
+                   m_eff, history + c * history_count<Law>(), force_normal, force_tangential,
+                   torque_rolling, work_normal_damping, work_tangential_damping,
+                   work_friction_slip);
   }
 
   static void time_scales(const double* prepared, double m_eff, double m_eff_tangential,
