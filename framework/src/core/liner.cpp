@@ -115,7 +115,9 @@ bool Liner::within_sweep(const Shape& s, double rx, double ry) {
   return after_start > 0.0 && before_end > 0.0;
 }
 
-Liner::Closest Liner::closest(int32_t k, double x, double y) const {
+// Inlined: called for every candidate of every ball near the liner in every step, and
+// returning the struct through memory costs about as much as computing it.
+[[gnu::always_inline]] inline Liner::Closest Liner::closest(int32_t k, double x, double y) const {
   const millsim_primitive& p = primitives_[k];
   const Shape& s = shapes_[k];
   if (!s.arc) {
