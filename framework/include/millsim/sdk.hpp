@@ -36,10 +36,12 @@ namespace millsim::sdk {
 
 inline constexpr double unbounded = std::numeric_limits<double>::infinity();
 
-// On x86-64 with GCC or clang, the batch loop is compiled twice and the loader picks the
-// AVX2 copy where the processor has it. AVX2 without FMA computes every contact with the
-// same operations as the generic copy, so the results do not depend on the machine.
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// On x86-64 with GCC, or clang from version 14, the batch loop is compiled twice and the
+// loader picks the AVX2 copy where the processor has it. AVX2 without FMA computes every
+// contact with the same operations as the generic copy, so the results do not depend on the
+// machine.
+#if defined(__x86_64__) &&                                                                         \
+    ((defined(__clang__) && __clang_major__ >= 14) || (defined(__GNUC__) && !defined(__clang__)))
 #define MILLSIM_SDK_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define MILLSIM_SDK_VECTOR_CLONES

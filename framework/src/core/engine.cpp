@@ -97,41 +97,33 @@ Engine::Engine(EngineSetup setup)
 
 namespace {
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// target_clones: GCC, and clang from version 14.
+#if defined(__x86_64__) &&                                                                         \
+    ((defined(__clang__) && __clang_major__ >= 14) || (defined(__GNUC__) && !defined(__clang__)))
 #define MILLSIM_WIDEST_VECTORS __attribute__((target_clones("avx2", "default")))
 #else
 #define MILLSIM_WIDEST_VECTORS
 #endif
 
-// Half a kick, v += h (F / m + g) and omega += h T / I, and for kick_and_drift then the
-// drift x += dt v: one pass over the arrays. The restrict parameters let the compiler
-// vectorise the loops, and each clone uses the widest vectors of the machine it runs on. The
-// arithmetic is the same element by element in every clone (AVX2 without FMA), so the
-// results are too.
+// Half a kick, v += h (F / m + g) and omega += h T / I, and with `drift` then the drift
+// x += dt v: one pass over the arrays. The restrict parameters let the compiler vectorise
+// the loop (it makes one copy per value of `drift`), and each clone uses the widest vectors
+// of the machine it runs on. The arithmetic is the same element by element in every clone
+// (AVX2 without FMA), so the results are too.
 MILLSIM_WIDEST_VECTORS void
-kick_and_drift(size_t n, double h, double gx, double gy, double dt, double* __restrict vx,
-               double* __restrict vy, double* __restrict omega, double* __restrict x,
-               double* __restrict y, const double* __restrict fx, const double* __restrict fy,
-               const double* __restrict torque, const double* __restrict inverse_mass,
-               const double* __restrict inverse_inertia) {
-  for (size_t i = 0; i < n; ++i) {
-    vx[i] += h * (fx[i] * inverse_mass[i] + gx);
-    vy[i] += h * (fy[i] * inverse_mass[i] + gy);
-    omega[i] += h * torque[i] * inverse_inertia[i];
-    x[i] += dt * vx[i];
-    y[i] += dt * vy[i];
-  }
-}
-
-MILLSIM_WIDEST_VECTORS void
-kick_only(size_t n, double h, double gx, double gy, double* __restrict vx, double* __restrict vy,
-          double* __restrict omega, const double* __restrict fx, const double* __restrict fy,
+kick_pass(size_t n, double h, double gx, double gy, bool drift, double dt, double* __restrict vx,
+          double* __restrict vy, double* __restrict omega, double* __restrict x,
+          double* __restrict y, const double* __restrict fx, const double* __restrict fy,
           const double* __restrict torque, const double* __restrict inverse_mass,
           const double* __restrict inverse_inertia) {
   for (size_t i = 0; i < n; ++i) {
     vx[i] += h * (fx[i] * inverse_mass[i] + gx);
     vy[i] += h * (fy[i] * inverse_mass[i] + gy);
     omega[i] += h * torque[i] * inverse_inertia[i];
+    if (drift) {
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+    }
   }
 }
 
@@ -139,15 +131,9 @@ kick_only(size_t n, double h, double gx, double gy, double* __restrict vx, doubl
 
 void Engine::kick(double half_dt, bool drift) {
   Balls& b = balls_;
-  const auto n = static_cast<size_t>(b.size());
-  if (drift)
-    kick_and_drift(n, half_dt, gravity_[0], gravity_[1], dt_, b.vx.data(), b.vy.data(),
-                   b.omega.data(), b.x.data(), b.y.data(), fx_.data(), fy_.data(), torque_.data(),
-                   inverse_mass_.data(), inverse_inertia_.data());
-  else
-    kick_only(n, half_dt, gravity_[0], gravity_[1], b.vx.data(), b.vy.data(), b.omega.data(),
-              fx_.data(), fy_.data(), torque_.data(), inverse_mass_.data(),
-              inverse_inertia_.data());
+  kick_pass(static_cast<size_t>(b.size()), half_dt, gravity_[0], gravity_[1], drift, dt_,
+            b.vx.data(), b.vy.data(), b.omega.data(), b.x.data(), b.y.data(), fx_.data(),
+            fy_.data(), torque_.data(), inverse_mass_.data(), inverse_inertia_.data());
 }
 
 void Engine::step() {
