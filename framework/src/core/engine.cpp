@@ -54,23 +54,6 @@ inline void carry_history(const double* from, double* to, size_t width) {
   }
 }
 
-// Zeroes a history row unless `keep`, without a branch on `keep` for the common widths.
-inline void keep_history_if(bool keep, double* row, size_t width) {
-  switch (width) {
-  case 0:
-    return;
-  case 1:
-    row[0] = keep ? row[0] : 0.0;
-    return;
-  case 2:
-    row[0] = keep ? row[0] : 0.0;
-    row[1] = keep ? row[1] : 0.0;
-    return;
-  default:
-    if (!keep) std::fill_n(row, width, 0.0);
-  }
-}
-
 std::optional<Liner> make_liner(const std::vector<millsim_primitive>& outline, const Balls& b) {
   if (outline.empty()) return std::nullopt;
   return Liner(outline, b.size() ? b.radius.maxCoeff() + wall_margin_skins * skin_of(b) : 0.0);
@@ -256,9 +239,9 @@ template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
   const double* reach_squared = neighbour_reach_squared_.data();
   double* listed_history = neighbour_history_.data();
 
-  // Which listed pairs touch, without a branch (about half do, so a branch would be
-  // mispredicted often): the slot is always written and the count only advances on a
-  // contact. A pair that does not touch forgets its history.
+  // Which listed pairs touch: the slot is always written and the count only advances on a
+  // contact (about half touch, so a branch would often be mispredicted). A pair that does
+  // not touch forgets its history.
   contact_slots_.resize(listed);
   uint32_t* slot = contact_slots_.data();
   size_t n = 0;
@@ -270,7 +253,8 @@ template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
     const bool touching = dx * dx + dy * dy < reach_squared[k];
     slot[n] = static_cast<uint32_t>(k);
     n += touching;
-    keep_history_if(touching, listed_history + k * width, width);
+    double* row = listed_history + k * width;
+    carry_history(touching ? row : nullptr, row, width); // kept, or zeroed
   }
 
   pairs_.resize(n);
