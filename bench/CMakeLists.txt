@@ -2,10 +2,12 @@ find_package(benchmark REQUIRED)
 # The linear law is also compiled in, to compare it against the same law loaded as a plugin.
 add_executable(millsim_bench bench_engine.cpp
                ${PROJECT_SOURCE_DIR}/plugins/linear_spring_dashpot/linear_spring_dashpot.cpp)
-target_link_libraries(millsim_bench PRIVATE millsim_core millsim_observe benchmark::benchmark fmt::fmt
+target_link_libraries(millsim_bench PRIVATE millsim_setup millsim_scene millsim_observe millsim_core
+                      benchmark::benchmark fmt::fmt
                       millsim_warnings)
 add_dependencies(millsim_bench linear_spring_dashpot rectangular_lifters)
 
 add_executable(millsim_liggghts_input liggghts_input.cpp)
-target_link_libraries(millsim_liggghts_input PRIVATE millsim_core fmt::fmt millsim_warnings)
+target_link_libraries(millsim_liggghts_input PRIVATE millsim_setup millsim_scene millsim_core fmt::fmt
+                      millsim_warnings)
 add_dependencies(millsim_liggghts_input linear_spring_dashpot rectangular_lifters)

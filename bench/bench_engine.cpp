@@ -8,7 +8,7 @@
 #include "observe/impact_spectra.hpp"
 #include "observe/vtk_series.hpp"
 #include "observe/wear_map.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <benchmark/benchmark.h>

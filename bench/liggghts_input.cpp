@@ -8,7 +8,7 @@
 // Prints "millsim_us_per_step_standing X" and "millsim_us_per_step_turning X" and the total
 // ball mass LIGGGHTS must report.
 #include "core/engine.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <fmt/core.h>

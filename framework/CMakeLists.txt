@@ -21,82 +21,109 @@ if(MILLSIM_WITH_SUNDIALS AND NOT SUNDIALS_FOUND)
   message(FATAL_ERROR "MILLSIM_WITH_SUNDIALS is ON but no SUNDIALS was found (Debian: libsundials-dev)")
 endif()
 
-# The engine and everything around it, as a library the CLI, tests and benchmarks share.
-add_library(millsim_core STATIC
-  src/plugins/plugin_registry.cpp
-  src/plugins/contact_model.cpp
-  src/core/liner.cpp
-  src/core/outline_check.cpp
-  src/core/cell_grid.cpp
-  src/core/engine.cpp
-  src/core/charge.cpp
-  src/core/batch_means.cpp
-  src/core/mill_run.cpp
-  src/core/energy_watch.cpp
-  src/scene/scene_error.cpp
-  src/scene/table_reader.cpp
-  src/scene/liner_profile.cpp
-  src/scene/scene_reader.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/standard_scene.cpp
-  src/scene/mill_setup.cpp
-  src/output/atomic_file.cpp
-  src/output/power_figures.cpp
-  src/output/power_csv.cpp
-  src/output/summary.cpp
-  src/run/simulation.cpp
-  src/run/convergence.cpp
-  src/run/checkpoint.cpp
-  src/formulas/empirical_power.cpp
-  src/formulas/scene_formulas.cpp
-  src/calibrate/power_fit.cpp
-  src/calibrate/single_contact.cpp
-  src/calibrate/runge_kutta_impact.cpp
-  src/calibrate/reference_impact.cpp
-  src/calibrate/explicit_impact.cpp
-  src/calibrate/restitution_calibration.cpp
-  src/calibrate/scene_restitution.cpp
-  src/calibrate/stiffness_calibration.cpp
-  src/calibrate/contact_convergence.cpp
-  $<$<BOOL:${MILLSIM_WITH_SUNDIALS}>:src/calibrate/cvode_impact.cpp>
-)
-target_include_directories(millsim_core PUBLIC src)
-target_compile_definitions(millsim_core PRIVATE MILLSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(millsim_core
-  PUBLIC millsim::plugin_api Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt
-  PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS} millsim_warnings)
+# millsim_room(FOLDER SOURCES... [ROOMS rooms...] [PUBLIC libs...] [PRIVATE libs...]): the
+# static library millsim_FOLDER of the sources in src/FOLDER (docs/architecture.md lists the
+# rooms and the arrows between them). Its headers are seen as "FOLDER/x.hpp" through a view
+# holding that folder alone, so a room sees the headers of the rooms it links and of no other;
+# ROOMS are the rooms it may use.
+function(millsim_room folder)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;ROOMS;PUBLIC;PRIVATE")
+  set(target millsim_${folder})
+  add_library(${target} STATIC ${arg_SOURCES})
+  set(view ${CMAKE_CURRENT_BINARY_DIR}/rooms/${folder})
+  file(MAKE_DIRECTORY ${view})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/${folder} ${view}/${folder} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${view})
+  set_property(GLOBAL APPEND PROPERTY MILLSIM_ROOMS ${folder})
+  list(TRANSFORM arg_ROOMS PREPEND millsim_)
+  target_link_libraries(${target} PUBLIC ${arg_ROOMS} ${arg_PUBLIC}
+                        PRIVATE ${arg_PRIVATE} millsim_warnings)
+endfunction()
+
+# The plugin host: finds, checks and loads contact laws and liner geometries.
+millsim_room(plugins
+  SOURCES src/plugins/plugin_registry.cpp src/plugins/contact_model.cpp
+  PUBLIC millsim::plugin_api
+  PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS})
+
+# Statistics of a series: overlapping batch means and their interval.
+millsim_room(stats SOURCES src/stats/batch_means.cpp PRIVATE Boost::headers)
+
+# Files written so that a reader never sees half of one.
+millsim_room(io SOURCES src/io/atomic_file.cpp)
+
+# The engine: balls, liner, contact detection, forces, integration, the energy ledger.
+millsim_room(core
+  SOURCES src/core/liner.cpp src/core/outline_check.cpp src/core/cell_grid.cpp
+          src/core/engine.cpp src/core/charge.cpp src/core/mill_run.cpp src/core/energy_watch.cpp
+  ROOMS plugins stats
+  PUBLIC Eigen3::Eigen)
+
+# Scene files (TOML) to validated plain structs.
+millsim_room(scene
+  SOURCES src/scene/scene_error.cpp src/scene/table_reader.cpp src/scene/liner_profile.cpp
+          src/scene/scene_reader.cpp ${CMAKE_CURRENT_BINARY_DIR}/standard_scene.cpp
+  ROOMS core plugins
+  PUBLIC tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt)
+
+# Single-contact references and the calibration of law parameters; the power fit.
+millsim_room(calibrate
+  SOURCES src/calibrate/power_fit.cpp src/calibrate/single_contact.cpp
+          src/calibrate/runge_kutta_impact.cpp src/calibrate/reference_impact.cpp
+          src/calibrate/explicit_impact.cpp src/calibrate/restitution_calibration.cpp
+          src/calibrate/scene_restitution.cpp src/calibrate/stiffness_calibration.cpp
+          src/calibrate/contact_convergence.cpp
+          $<$<BOOL:${MILLSIM_WITH_SUNDIALS}>:src/calibrate/cvode_impact.cpp>
+  ROOMS scene core plugins
+  PUBLIC tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt Boost::headers)
 if(MILLSIM_WITH_SUNDIALS)
-  target_compile_definitions(millsim_core PUBLIC MILLSIM_HAVE_SUNDIALS)
-  target_link_libraries(millsim_core PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
+  target_compile_definitions(millsim_calibrate PUBLIC MILLSIM_HAVE_SUNDIALS)
+  target_link_libraries(millsim_calibrate PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
 endif()
 
-# Pictures of the mill (Cairo), apart from the engine so that it never depends on them.
-add_library(millsim_render STATIC
-  src/render/colour_scale.cpp
-  src/render/picture_annotations.cpp
-  src/render/mill_picture.cpp
-  src/render/scene_view.cpp
-  src/render/snapshot_writer.cpp
-)
-target_link_libraries(millsim_render PUBLIC millsim_core PkgConfig::CAIRO PRIVATE millsim_warnings)
+# Mill set-up: a scene and the plugins it names to a ready engine.
+millsim_room(setup SOURCES src/setup/mill_setup.cpp ROOMS calibrate scene core plugins
+             PRIVATE fmt::fmt)
 
-# Plots (Cairo).
-add_library(millsim_plot STATIC src/plot/line_plot.cpp)
-target_include_directories(millsim_plot PUBLIC src)
-target_link_libraries(millsim_plot PUBLIC fmt::fmt PRIVATE PkgConfig::CAIRO millsim_warnings)
+# Empirical power formulas (Bond, torque arm) for a scene.
+millsim_room(formulas
+  SOURCES src/formulas/empirical_power.cpp src/formulas/scene_formulas.cpp
+  ROOMS scene
+  PUBLIC tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt)
 
-# Observers a scene switches on in [output]: impact spectra, wear map, charge profile, VTK.
-add_library(millsim_observe STATIC
-  src/observe/impact_spectra.cpp
-  src/observe/liner_period.cpp
-  src/observe/wear_map.cpp
-  src/observe/charge_profile.cpp
-  src/observe/morrell_angles.cpp
-  src/observe/vtk_series.cpp
-  src/observe/observe_files.cpp
-  src/observe/observer_set.cpp
-)
-target_link_libraries(millsim_observe PUBLIC millsim_core millsim_render millsim_plot
-                      PRIVATE PkgConfig::CAIRO millsim_warnings)
+# Pictures (Cairo): the mill, line plots, colour scales.
+millsim_room(draw
+  SOURCES src/draw/colour_scale.cpp src/draw/picture_annotations.cpp src/draw/mill_picture.cpp
+          src/draw/scene_view.cpp src/draw/snapshot_writer.cpp src/draw/line_plot.cpp
+  ROOMS setup scene core
+  PUBLIC PkgConfig::CAIRO
+  PRIVATE fmt::fmt)
+
+# Observers of the engine's steps: impact spectra, wear map, charge profile, VTK.
+millsim_room(observe
+  SOURCES src/observe/impact_spectra.cpp src/observe/liner_period.cpp src/observe/wear_map.cpp
+          src/observe/charge_profile.cpp src/observe/morrell_angles.cpp
+          src/observe/vtk_series.cpp src/observe/observe_files.cpp
+  ROOMS draw io core
+  PRIVATE fmt::fmt PkgConfig::CAIRO)
+
+# What a run writes: power.csv, summary.json, the observers' files.
+millsim_room(output
+  SOURCES src/output/power_figures.cpp src/output/power_csv.cpp src/output/summary.cpp
+          src/output/observer_set.cpp
+  ROOMS observe setup formulas scene core stats io
+  PUBLIC tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt)
+
+# The run protocol: a scene to its power figures, checkpoints, convergence runs.
+millsim_room(run
+  SOURCES src/run/simulation.cpp src/run/convergence.cpp src/run/checkpoint.cpp
+  ROOMS output setup scene core
+  PRIVATE fmt::fmt)
+target_compile_definitions(millsim_run PRIVATE MILLSIM_VERSION="${PROJECT_VERSION}")
 
 # Studies: sweeps over scene keys on threads and, when built with it, MPI ranks.
 find_package(MPI COMPONENTS CXX QUIET)
@@ -104,20 +131,14 @@ option(MILLSIM_WITH_MPI "Spread sweeps over MPI ranks (needs OpenMPI)" ${MPI_CXX
 if(MILLSIM_WITH_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "MILLSIM_WITH_MPI is ON but no MPI was found (Debian: libopenmpi-dev)")
 endif()
-add_library(millsim_study STATIC
-  src/study/toml_text.cpp
-  src/study/study_spec.cpp
-  src/study/study_cases.cpp
-  src/study/case_outcome.cpp
-  src/study/results_csv.cpp
-  src/study/axis_series.cpp
-  src/study/study_plots.cpp
-  src/study/sweep.cpp
-  src/study/transport.cpp
-  $<IF:$<BOOL:${MILLSIM_WITH_MPI}>,src/study/mpi_transport.cpp,src/study/no_mpi_transport.cpp>
-)
-target_link_libraries(millsim_study PUBLIC millsim_core millsim_plot PRIVATE millsim_warnings
-                      $<$<BOOL:${MILLSIM_WITH_MPI}>:MPI::MPI_CXX>)
+millsim_room(study
+  SOURCES src/study/toml_text.cpp src/study/study_spec.cpp src/study/study_cases.cpp
+          src/study/case_outcome.cpp src/study/results_csv.cpp src/study/axis_series.cpp
+          src/study/study_plots.cpp src/study/sweep.cpp src/study/transport.cpp
+          $<IF:$<BOOL:${MILLSIM_WITH_MPI}>,src/study/mpi_transport.cpp,src/study/no_mpi_transport.cpp>
+  ROOMS run output draw formulas setup scene core stats io
+  PUBLIC tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt $<$<BOOL:${MILLSIM_WITH_MPI}>:MPI::MPI_CXX>)
 
 # The command-line program.
 add_executable(millsim
@@ -136,8 +157,23 @@ add_executable(millsim
   src/cli/convergence_command.cpp
   src/cli/calibrate_contact_command.cpp
 )
-target_link_libraries(millsim PRIVATE millsim_core millsim_render millsim_observe millsim_study CLI11::CLI11
+set(view ${CMAKE_CURRENT_BINARY_DIR}/rooms/cli)
+file(MAKE_DIRECTORY ${view})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/cli ${view}/cli SYMBOLIC)
+target_include_directories(millsim PRIVATE ${view})
+target_link_libraries(millsim PRIVATE millsim_study millsim_run millsim_output millsim_observe
+                      millsim_draw millsim_formulas millsim_setup millsim_calibrate millsim_scene
+                      millsim_core millsim_plugins millsim_io CLI11::CLI11 fmt::fmt
                       millsim_warnings)
 add_dependencies(millsim linear_spring_dashpot hertz_mindlin rectangular_lifters
                  trapezoidal_lifters triangular_lifters semicircular_lifters)
 install(TARGETS millsim RUNTIME DESTINATION bin)
+
+# Each room's direct links, for the architecture.rooms test: "room<TAB>target<TAB>links".
+get_property(rooms GLOBAL PROPERTY MILLSIM_ROOMS)
+set(room_links "cli\tmillsim\t$<TARGET_PROPERTY:millsim,LINK_LIBRARIES>\n")
+foreach(room IN LISTS rooms)
+  string(APPEND room_links
+         "${room}\tmillsim_${room}\t$<TARGET_PROPERTY:millsim_${room},LINK_LIBRARIES>\n")
+endforeach()
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/room_links.txt CONTENT "${room_links}")

@@ -34,7 +34,9 @@ add_executable(millsim_tests
   test_single_contact.cpp
   test_contact_calibration.cpp
 )
-target_link_libraries(millsim_tests PRIVATE millsim_study millsim_observe GTest::gtest_main millsim_warnings)
+target_link_libraries(millsim_tests PRIVATE millsim_study millsim_run millsim_output millsim_observe
+                      millsim_formulas millsim_setup millsim_calibrate millsim_scene millsim_core
+                      millsim_plugins millsim_stats fmt::fmt GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
   MILLSIM_BROKEN_PLUGIN_DIR="${MILLSIM_BROKEN_PLUGIN_DIR}"
@@ -63,3 +65,4 @@ add_test(NAME observers.vtk_files_open_in_vtk
          COMMAND ${MILLSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_output.py $<TARGET_FILE:millsim>
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/small_mill.toml ${CMAKE_CURRENT_BINARY_DIR}/vtk_check)
 set_tests_properties(observers.vtk_files_open_in_vtk PROPERTIES TIMEOUT 300)
+

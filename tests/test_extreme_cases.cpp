@@ -6,7 +6,7 @@
 #include "core/mill_run.hpp"
 #include "output/power_figures.hpp"
 #include "run/simulation.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 #include "cli_support.hpp"
 #include "test_support.hpp"

@@ -1,13 +1,13 @@
 // The mill as a whole: charge generation, statistics, power by two independent routes,
 // the paper's validation point and determinism.
-#include "core/batch_means.hpp"
+#include "stats/batch_means.hpp"
 #include "core/cell_grid.hpp"
 #include "core/charge.hpp"
 #include "core/mill_run.hpp"
 #include "output/power_figures.hpp"
 #include "run/checkpoint.hpp"
 #include "run/simulation.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene_test_support.hpp"
 
 #include <gtest/gtest.h>

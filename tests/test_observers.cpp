@@ -8,7 +8,7 @@
 #include "observe/morrell_angles.hpp"
 #include "observe/wear_map.hpp"
 #include "run/simulation.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 #include "scene_test_support.hpp"
 #include "test_support.hpp"

@@ -5,7 +5,7 @@
 #include "core/outline_check.hpp"
 #include "outline_sampling.hpp"
 #include "scene/liner_profile.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 #include "test_support.hpp"
 

@@ -1,5 +1,5 @@
 // Scene reading: values, defaults, overrides and every kind of bad input.
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene_test_support.hpp"
 
 #include <gtest/gtest.h>

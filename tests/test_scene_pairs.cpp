@@ -1,7 +1,7 @@
 // Per-pair contact laws: [contact.ball_liner] overrides [contact] key by key, may name its own
 // law, is validated against that law's declared parameters, and reaches the engine and the
 // time-step advice.
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene_test_support.hpp"
 
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
 // run.target_ci: a run stops after the first measured revolution at which the power's 95 %
 // half-width is within the target (and at least target_ci_min_revolutions are measured);
 // the revolutions it has are those of the same run without a target.
-#include "core/batch_means.hpp"
+#include "stats/batch_means.hpp"
 #include "core/mill_run.hpp"
 #include "output/power_figures.hpp"
 #include "run/simulation.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <fmt/core.h>

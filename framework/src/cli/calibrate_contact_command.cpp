@@ -6,8 +6,8 @@
 #include "calibrate/stiffness_calibration.hpp"
 #include "cli/exit_codes.hpp"
 #include "core/engine.hpp"
-#include "output/atomic_file.hpp"
-#include "scene/mill_setup.hpp"
+#include "io/atomic_file.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 #include "study/toml_text.hpp"
 

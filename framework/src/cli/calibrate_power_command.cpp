@@ -4,7 +4,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/stop_signal.hpp"
 #include "cli/time_step_warning.hpp"
-#include "output/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "output/summary.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_reader.hpp"

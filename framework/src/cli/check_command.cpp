@@ -1,6 +1,6 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <fmt/format.h>

@@ -3,9 +3,9 @@
 #include "calibrate/contact_convergence.hpp"
 #include "calibrate/scene_restitution.hpp"
 #include "cli/exit_codes.hpp"
-#include "output/atomic_file.hpp"
-#include "plot/line_plot.hpp"
-#include "scene/mill_setup.hpp"
+#include "io/atomic_file.hpp"
+#include "draw/line_plot.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 #include "study/toml_text.hpp"
 

@@ -1,7 +1,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "render/scene_view.hpp"
-#include "scene/mill_setup.hpp"
+#include "draw/scene_view.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <fmt/format.h>

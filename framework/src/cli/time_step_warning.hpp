@@ -2,7 +2,7 @@
 // than recommended (a step at or above the critical one is refused by build_mill).
 #pragma once
 
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 
 namespace millsim::cli {
 

@@ -1,6 +1,6 @@
 #include "core/mill_run.hpp"
 
-#include "core/batch_means.hpp"
+#include "stats/batch_means.hpp"
 #include "core/energy_watch.hpp"
 
 #include <cmath>

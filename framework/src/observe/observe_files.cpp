@@ -1,8 +1,8 @@
 #include "observe/observe_files.hpp"
 
-#include "plot/line_plot.hpp"
-#include "render/colour_scale.hpp"
-#include "render/mill_picture.hpp"
+#include "draw/line_plot.hpp"
+#include "draw/colour_scale.hpp"
+#include "draw/mill_picture.hpp"
 
 #include <cairo.h>
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 #include "observe/vtk_series.hpp"
 
-#include "output/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 #include <fmt/format.h>
 

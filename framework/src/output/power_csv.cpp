@@ -1,6 +1,6 @@
 #include "output/power_csv.hpp"
 
-#include "output/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "output/power_figures.hpp"
 
 #include <sstream>

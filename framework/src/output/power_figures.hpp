@@ -1,7 +1,7 @@
 // The power of a run from its per-revolution energy ledgers.
 #pragma once
 
-#include "core/batch_means.hpp"
+#include "stats/batch_means.hpp"
 #include "core/energy_ledger.hpp"
 #include "core/mill_run.hpp"
 

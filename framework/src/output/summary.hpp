@@ -2,7 +2,7 @@
 #pragma once
 
 #include "output/power_figures.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene.hpp"
 
 #include <toml++/toml.h>

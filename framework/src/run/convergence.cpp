@@ -2,7 +2,7 @@
 
 #include "output/power_figures.hpp"
 #include "run/simulation.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <fmt/format.h>

@@ -5,7 +5,7 @@
 #include "core/mill_run.hpp"
 #include "output/power_figures.hpp"
 #include "output/summary.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 
 #include <functional>
 #include <optional>

@@ -1,6 +1,6 @@
 #include "study/axis_series.hpp"
 
-#include "core/batch_means.hpp"
+#include "stats/batch_means.hpp"
 #include "formulas/scene_formulas.hpp"
 
 #include <cmath>

@@ -2,7 +2,7 @@
 // to the base scene through the scene reader's KEY=VALUE overrides and validated up front.
 #pragma once
 
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene.hpp"
 #include "study/study_spec.hpp"
 

@@ -1,6 +1,6 @@
 #include "study/study_plots.hpp"
 
-#include "plot/line_plot.hpp"
+#include "draw/line_plot.hpp"
 #include "study/axis_series.hpp"
 
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 #include "study/sweep.hpp"
 
-#include "output/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "study/case_pool.hpp"
 #include "study/results_csv.hpp"
 

@@ -1,4 +1,4 @@
-#include "output/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 #include <fstream>
 #include <stdexcept>

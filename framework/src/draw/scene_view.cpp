@@ -1,4 +1,4 @@
-#include "render/scene_view.hpp"
+#include "draw/scene_view.hpp"
 
 #include <algorithm>
 #include <numbers>

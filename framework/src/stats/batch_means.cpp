@@ -1,4 +1,4 @@
-#include "core/batch_means.hpp"
+#include "stats/batch_means.hpp"
 
 #include <boost/math/distributions/students_t.hpp>
 

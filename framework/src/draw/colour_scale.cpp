@@ -1,4 +1,4 @@
-#include "render/colour_scale.hpp"
+#include "draw/colour_scale.hpp"
 
 #include <algorithm>
 #include <cmath>

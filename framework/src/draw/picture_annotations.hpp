@@ -1,7 +1,7 @@
 // What a picture carries besides the mill: the colour legend, a scale bar and a caption.
 #pragma once
 
-#include "render/mill_picture.hpp"
+#include "draw/mill_picture.hpp"
 
 #include <cairo.h>
 

@@ -1,8 +1,8 @@
-#include "observe/observer_set.hpp"
+#include "output/observer_set.hpp"
 
 #include "observe/morrell_angles.hpp"
 #include "observe/observe_files.hpp"
-#include "output/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 #include <algorithm>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "render/snapshot_writer.hpp"
+#include "draw/snapshot_writer.hpp"
 
 #include <fmt/format.h>
 

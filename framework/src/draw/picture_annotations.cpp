@@ -1,6 +1,6 @@
-#include "render/picture_annotations.hpp"
+#include "draw/picture_annotations.hpp"
 
-#include "render/colour_scale.hpp"
+#include "draw/colour_scale.hpp"
 
 #include <fmt/format.h>
 

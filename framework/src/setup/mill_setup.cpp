@@ -1,4 +1,4 @@
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 
 #include "core/outline_check.hpp"
 #include "plugins/contact_model.hpp"

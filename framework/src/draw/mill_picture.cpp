@@ -1,7 +1,7 @@
-#include "render/mill_picture.hpp"
+#include "draw/mill_picture.hpp"
 
-#include "render/colour_scale.hpp"
-#include "render/picture_annotations.hpp"
+#include "draw/colour_scale.hpp"
+#include "draw/picture_annotations.hpp"
 
 #include <cairo.h>
 

@@ -1,4 +1,4 @@
-#include "plot/line_plot.hpp"
+#include "draw/line_plot.hpp"
 
 #include <cairo.h>
 #include <fmt/format.h>

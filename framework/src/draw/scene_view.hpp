@@ -1,8 +1,8 @@
 // What pictures of one scene share: its liner, shell, size classes and speed scale.
 #pragma once
 
-#include "render/mill_picture.hpp"
-#include "scene/mill_setup.hpp"
+#include "draw/mill_picture.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene.hpp"
 
 namespace millsim::render {

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "core/engine.hpp"
-#include "render/mill_picture.hpp"
+#include "draw/mill_picture.hpp"
 
 #include <filesystem>
 #include <string>
