@@ -138,7 +138,10 @@ millsim_room(study
           $<IF:$<BOOL:${MILLSIM_WITH_MPI}>,src/study/mpi_transport.cpp,src/study/no_mpi_transport.cpp>
   ROOMS run output draw formulas setup scene core stats io
   PUBLIC tomlplusplus::tomlplusplus
-  PRIVATE fmt::fmt $<$<BOOL:${MILLSIM_WITH_MPI}>:MPI::MPI_CXX>)
+  PRIVATE fmt::fmt)
+if(MILLSIM_WITH_MPI)
+  target_link_libraries(millsim_study PRIVATE MPI::MPI_CXX)
+endif()
 
 # The command-line program.
 add_executable(millsim

@@ -66,3 +66,8 @@ add_test(NAME observers.vtk_files_open_in_vtk
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/small_mill.toml ${CMAKE_CURRENT_BINARY_DIR}/vtk_check)
 set_tests_properties(observers.vtk_files_open_in_vtk PROPERTIES TIMEOUT 300)
 
+# The rooms of docs/architecture.md against the targets' links and the sources' #include lines.
+add_test(NAME architecture.rooms
+         COMMAND ${MILLSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.py
+                 ${PROJECT_SOURCE_DIR}/docs/architecture.md ${PROJECT_SOURCE_DIR}/framework/src
+                 ${PROJECT_BINARY_DIR}/room_links.txt)
