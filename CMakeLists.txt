@@ -50,6 +50,9 @@ target_compile_options(millsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
                        -Wconversion -Wno-sign-conversion
                        $<$<BOOL:${MILLSIM_WARNINGS_AS_ERRORS}>:-Werror>)
 
+# Every in-tree plugin: millsim_add_plugin() adds itself, and the CLI and the tests depend on
+# this, so that adding a plugin in the tree is one millsim_add_plugin() line.
+add_custom_target(millsim_plugin_modules)
 include(cmake/MillsimPlugin.cmake)
 
 add_subdirectory(framework)

@@ -28,4 +28,7 @@ function(millsim_add_plugin name)
     CXX_VISIBILITY_PRESET hidden
     LIBRARY_OUTPUT_DIRECTORY ${MILLSIM_PLUGIN_OUTPUT_DIR})
   install(TARGETS ${name} LIBRARY DESTINATION lib/millsim/plugins)
+  if(TARGET millsim_plugin_modules) # in the millsim tree
+    add_dependencies(millsim_plugin_modules ${name})
+  endif()
 endfunction()

@@ -168,8 +168,7 @@ target_link_libraries(millsim PRIVATE millsim_study millsim_run millsim_output m
                       millsim_draw millsim_formulas millsim_setup millsim_calibrate millsim_scene
                       millsim_core millsim_plugins millsim_io CLI11::CLI11 fmt::fmt
                       millsim_warnings)
-add_dependencies(millsim linear_spring_dashpot hertz_mindlin rectangular_lifters
-                 trapezoidal_lifters triangular_lifters semicircular_lifters)
+add_dependencies(millsim millsim_plugin_modules)
 install(TARGETS millsim RUNTIME DESTINATION bin)
 
 # Each room's direct links, for the architecture.rooms test: "room<TAB>target<TAB>links".

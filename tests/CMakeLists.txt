@@ -43,9 +43,7 @@ target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MILLSIM_CLI="$<TARGET_FILE:millsim>"
   $<$<BOOL:${MILLSIM_WITH_MPI}>:MILLSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
-add_dependencies(millsim_tests millsim linear_spring_dashpot hertz_mindlin rectangular_lifters
-                 trapezoidal_lifters triangular_lifters semicircular_lifters
-                 ${MILLSIM_BROKEN_PLUGIN_TARGETS})
+add_dependencies(millsim_tests millsim millsim_plugin_modules ${MILLSIM_BROKEN_PLUGIN_TARGETS})
 gtest_discover_tests(millsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # The SDK: install, build examples/plugin-template out of tree, run its scene.
