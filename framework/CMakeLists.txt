@@ -54,7 +54,7 @@ millsim_room(io SOURCES src/io/atomic_file.cpp)
 
 # The engine: balls, liner, contact detection, forces, integration, the energy ledger.
 millsim_room(core
-  SOURCES src/core/liner.cpp src/core/outline_check.cpp src/core/cell_grid.cpp
+  SOURCES src/core/outline.cpp src/core/liner.cpp src/core/outline_check.cpp src/core/cell_grid.cpp
           src/core/engine.cpp src/core/charge.cpp src/core/mill_run.cpp src/core/energy_watch.cpp
   ROOMS plugins stats
   PUBLIC Eigen3::Eigen)

@@ -1,5 +1,6 @@
 #include "calibrate/scene_restitution.hpp"
 
+#include "core/constants.hpp"
 #include "scene/scene_error.hpp"
 
 #include <cmath>
@@ -10,7 +11,6 @@ namespace millsim {
 
 namespace {
 
-constexpr double standard_gravity = 9.81; // [m/s^2], as in the time-step advice
 
 double mean_diameter(const ChargeRecipe& charge) {
   double sum = 0.0, weight = 0.0;

@@ -135,7 +135,7 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
   realise_restitution(calibrated);
   const TimeStepAdvice advice = time_step_advice(calibrated);
   // This pair's own stable step; the tangential mode is lighter by kappa / (1 + kappa).
-  const double kappa = scene.charge.inertia == Inertia::disc ? 0.5 : 0.4;
+  const double kappa = inertia_factor(scene.charge.inertia);
   const double tangential = kappa / (1.0 + kappa);
   const TimeScales own =
       model->time_scales(impact.m_eff(), impact.m_eff() * tangential, impact.r_eff(), impact.speed);

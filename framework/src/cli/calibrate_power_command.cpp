@@ -183,7 +183,7 @@ int calibrate_power_command(const CalibratePowerOptions& o) {
     hooks.should_stop = [] { return stop_signal() != 0; };
     const SimulationResult r = simulate(s, m, hooks);
     if (!r.complete) throw Stopped{};
-    const double kw = m.mass_scale / 1000.0;
+    const double kw = mill_kw_per_slice_w(m.mass_scale);
     return PowerEvaluation{x, r.power.dissipation.mean * kw, r.power.dissipation.ci95 * kw,
                            r.timing.wall_s};
   };

@@ -74,7 +74,7 @@ int run_command(const RunOptions& options) {
   Progress progress(stderr);
   std::vector<RevolutionRecord> so_far;
   double running_kw = 0.0;
-  const double kw = model.mass_scale / 1000.0;
+  const double kw = mill_kw_per_slice_w(model.mass_scale);
   auto record = [&](const RevolutionRecord& r) {
     so_far.push_back(r);
     csv.add(r);

@@ -105,7 +105,7 @@ Balls place_charge(const ChargeRecipe& recipe, const std::vector<int>& counts, d
       balls.y[placed] = y;
       balls.radius[placed] = r;
       balls.mass[placed] = mass;
-      balls.inertia[placed] = (recipe.inertia == Inertia::disc ? 0.5 : 0.4) * mass * r * r;
+      balls.inertia[placed] = inertia_factor(recipe.inertia) * mass * r * r;
       cells[static_cast<size_t>(cell_of(y)) * side + cell_of(x)].push_back(placed);
       ++placed;
     }

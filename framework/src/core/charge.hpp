@@ -16,6 +16,9 @@ struct SizeClass {
 
 enum class Inertia { disc, sphere };
 
+// I / (m r^2) of a ball: a disc's or a sphere's.
+inline double inertia_factor(Inertia inertia) { return inertia == Inertia::disc ? 0.5 : 0.4; }
+
 struct ChargeRecipe {
   std::vector<SizeClass> sizes;
   double filling;    // bed area / mill cross-section [1]

@@ -4,6 +4,7 @@
 #include "core/balls.hpp"
 #include "core/binary_io.hpp"
 #include "core/cell_grid.hpp"
+#include "core/constants.hpp"
 #include "core/contact_batch_buffer.hpp"
 #include "core/contact_observer.hpp"
 #include "core/energy_ledger.hpp"
@@ -32,7 +33,7 @@ struct EngineSetup {
   std::shared_ptr<const ContactModel> ball_ball;
   std::shared_ptr<const ContactModel> ball_liner;
   double time_step = 1e-5;                   // [s]
-  std::array<double, 2> gravity{0.0, -9.81}; // [m/s^2]
+  std::array<double, 2> gravity{0.0, -standard_gravity}; // [m/s^2]
   double domain_half_extent = 0.0;           // [m] broad-phase grid; 0: the liner's outer radius
 };
 

@@ -1,5 +1,7 @@
 #include "core/liner.hpp"
 
+#include "core/outline.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,43 +11,6 @@
 namespace millsim {
 
 namespace {
-
-constexpr double two_pi = 2.0 * std::numbers::pi;
-
-double wrap_angle(double a) { // into [0, 2 pi)
-  a = std::fmod(a, two_pi);
-  return a < 0.0 ? a + two_pi : a;
-}
-
-bool is_arc(const millsim_primitive& p) {
-  return p.type == MILLSIM_ARC || p.type == MILLSIM_ARC_CW;
-}
-
-double arc_radius(const millsim_primitive& p) {
-  return std::hypot(p.x0 - p.cx, p.y0 - p.cy);
-}
-
-// Angle swept from start to end, measured in the arc's own direction, in (0, 2 pi].
-double arc_sweep(const millsim_primitive& p) {
-  const double a0 = std::atan2(p.y0 - p.cy, p.x0 - p.cx);
-  const double a1 = std::atan2(p.y1 - p.cy, p.x1 - p.cx);
-  const double s = p.type == MILLSIM_ARC ? wrap_angle(a1 - a0) : wrap_angle(a0 - a1);
-  return s == 0.0 ? two_pi : s;
-}
-
-double primitive_length(const millsim_primitive& p) {
-  if (!is_arc(p)) return std::hypot(p.x1 - p.x0, p.y1 - p.y0);
-  return arc_radius(p) * arc_sweep(p);
-}
-
-// Point at fraction u in [0, 1] along the primitive.
-std::array<double, 2> point_at(const millsim_primitive& p, double u) {
-  if (!is_arc(p)) return {p.x0 + u * (p.x1 - p.x0), p.y0 + u * (p.y1 - p.y0)};
-  const double a0 = std::atan2(p.y0 - p.cy, p.x0 - p.cx);
-  const double a = a0 + (p.type == MILLSIM_ARC ? 1.0 : -1.0) * u * arc_sweep(p);
-  const double rho = arc_radius(p);
-  return {p.cx + rho * std::cos(a), p.cy + rho * std::sin(a)};
-}
 
 // Polar angle of (x, y) in [0, 2 pi) to within 2e-6 rad, several times cheaper than libm's
 // atan2 (which with the arcs' atan2 took 15 % of a step): a degree-11 polynomial for atan

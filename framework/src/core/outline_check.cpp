@@ -1,22 +1,16 @@
 #include "core/outline_check.hpp"
 
+#include "core/outline.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 
 namespace millsim {
 
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
-
 using Point = std::array<double, 2>;
-
-double wrap(double a) { // into [0, 2 pi)
-  a = std::fmod(a, two_pi);
-  return a < 0.0 ? a + two_pi : a;
-}
 
 // A primitive as a line piece or a circle piece.
 struct Piece {
@@ -32,14 +26,14 @@ struct Piece {
       : arc(p.type != MILLSIM_SEGMENT), a{p.x0, p.y0}, b{p.x1, p.y1}, c{p.cx, p.cy} {
     if (!arc) return;
     ccw = p.type == MILLSIM_ARC;
-    rho = std::hypot(p.x0 - p.cx, p.y0 - p.cy);
+    rho = arc_radius(p);
     start = std::atan2(p.y0 - p.cy, p.x0 - p.cx);
-    const double end = std::atan2(p.y1 - p.cy, p.x1 - p.cx);
-    sweep = ccw ? wrap(end - start) : wrap(start - end);
-    if (sweep == 0.0) sweep = two_pi;
+    sweep = arc_sweep(p);
   }
   // How far along the arc (as an angle in its own direction) the polar angle `angle` lies.
-  double along(double angle) const { return ccw ? wrap(angle - start) : wrap(start - angle); }
+  double along(double angle) const {
+    return ccw ? wrap_angle(angle - start) : wrap_angle(start - angle);
+  }
   // Whether a point of the arc's circle lies on the arc, within `tol_angle` of either end.
   bool on_arc(Point q, double tol_angle) const {
     const double u = along(std::atan2(q[1] - c[1], q[0] - c[0]));

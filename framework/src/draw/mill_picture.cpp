@@ -1,5 +1,6 @@
 #include "draw/mill_picture.hpp"
 
+#include "core/outline.hpp"
 #include "draw/colour_scale.hpp"
 #include "draw/picture_annotations.hpp"
 
@@ -17,7 +18,7 @@ void add_piece(cairo_t* cr, const millsim_primitive& p) {
     cairo_line_to(cr, p.x1, p.y1);
     return;
   }
-  const double rho = std::hypot(p.x0 - p.cx, p.y0 - p.cy);
+  const double rho = arc_radius(p);
   const double a0 = std::atan2(p.y0 - p.cy, p.x0 - p.cx);
   const double a1 = std::atan2(p.y1 - p.cy, p.x1 - p.cx);
   if (p.type == MILLSIM_ARC)

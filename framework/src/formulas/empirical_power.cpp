@@ -1,5 +1,7 @@
 #include "formulas/empirical_power.hpp"
 
+#include "core/constants.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -7,7 +9,6 @@
 namespace millsim {
 
 namespace {
-constexpr double gravity = 9.81;        // [m/s^2]
 constexpr double kg_per_tonne = 1000.0; // rho_b [kg/m^3] / 1000 = rho_b [t/m^3]
 constexpr double watts_per_kilowatt = 1000.0;
 } // namespace
@@ -38,7 +39,7 @@ double torque_arm_power_w(double bulk_density, double length, double diameter, d
                           double omega, double angle_of_repose) {
   const double r = 0.5 * diameter;
   const double s = std::sin(charge_half_angle(filling));
-  return (2.0 / 3.0) * omega * bulk_density * gravity * length * r * r * r * s * s * s *
+  return (2.0 / 3.0) * omega * bulk_density * standard_gravity * length * r * r * r * s * s * s *
          std::sin(angle_of_repose);
 }
 

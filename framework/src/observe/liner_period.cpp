@@ -1,28 +1,12 @@
 #include "observe/liner_period.hpp"
 
+#include "core/outline.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace millsim::observe {
-
-namespace {
-
-double arc_sweep(const millsim_primitive& p) {
-  const double a0 = std::atan2(p.y0 - p.cy, p.x0 - p.cx);
-  const double a1 = std::atan2(p.y1 - p.cy, p.x1 - p.cx);
-  double sweep = p.type == MILLSIM_ARC ? a1 - a0 : a0 - a1;
-  while (sweep <= 0.0)
-    sweep += 2.0 * std::numbers::pi;
-  return sweep;
-}
-
-double length_of(const millsim_primitive& p) {
-  if (p.type == MILLSIM_SEGMENT) return std::hypot(p.x1 - p.x0, p.y1 - p.y0);
-  return std::hypot(p.x0 - p.cx, p.y0 - p.cy) * arc_sweep(p);
-}
-
-} // namespace
 
 double LinerPeriod::position_on(int k, double x, double y) const {
   const millsim_primitive& p = outline[static_cast<size_t>(k)];
@@ -47,7 +31,7 @@ LinerPeriod liner_period(const std::vector<millsim_primitive>& outline) {
   lp.outline = outline;
   const int n = static_cast<int>(outline.size());
   for (const auto& p : outline)
-    lp.length.push_back(length_of(p));
+    lp.length.push_back(primitive_length(p));
   int lifters = 0;
   for (int k = 0; k < n; ++k) {
     const bool here = outline[static_cast<size_t>(k)].surface == MILLSIM_SURFACE_LIFTER;

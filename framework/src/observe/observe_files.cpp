@@ -1,5 +1,6 @@
 #include "observe/observe_files.hpp"
 
+#include "core/outline.hpp"
 #include "draw/line_plot.hpp"
 #include "draw/colour_scale.hpp"
 #include "draw/mill_picture.hpp"
@@ -42,19 +43,6 @@ void label(cairo_t* cr, double x, double y, const std::string& text, double size
   cairo_set_font_size(cr, size);
   cairo_move_to(cr, x, y);
   cairo_show_text(cr, text.c_str());
-}
-
-// A point of primitive p at arc-length fraction f.
-std::array<double, 2> point_at(const millsim_primitive& p, double f) {
-  if (p.type == MILLSIM_SEGMENT) return {p.x0 + f * (p.x1 - p.x0), p.y0 + f * (p.y1 - p.y0)};
-  const double rho = std::hypot(p.x0 - p.cx, p.y0 - p.cy);
-  const double a0 = std::atan2(p.y0 - p.cy, p.x0 - p.cx);
-  const double a1 = std::atan2(p.y1 - p.cy, p.x1 - p.cx);
-  double sweep = p.type == MILLSIM_ARC ? a1 - a0 : a0 - a1;
-  while (sweep <= 0.0)
-    sweep += 2.0 * std::numbers::pi;
-  const double a = a0 + (p.type == MILLSIM_ARC ? 1.0 : -1.0) * f * sweep;
-  return {p.cx + rho * std::cos(a), p.cy + rho * std::sin(a)};
 }
 
 void spectrum_pngs(const SpectraResult& r, double scale, const LogBins& bins,

@@ -1,11 +1,12 @@
 #include "observe/vtk_series.hpp"
 
+#include "core/outline.hpp"
 #include "io/atomic_file.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace millsim::observe {
 
@@ -22,18 +23,10 @@ void add_points(const millsim_primitive& p, std::vector<std::array<double, 2>>& 
     out.push_back({p.x0, p.y0});
     return;
   }
-  const double rho = std::hypot(p.x0 - p.cx, p.y0 - p.cy);
-  const double a0 = std::atan2(p.y0 - p.cy, p.x0 - p.cx);
-  const double a1 = std::atan2(p.y1 - p.cy, p.x1 - p.cx);
-  double sweep = p.type == MILLSIM_ARC ? a1 - a0 : a0 - a1;
-  while (sweep <= 0.0)
-    sweep += 2.0 * std::numbers::pi;
-  const int pieces = std::max(1, static_cast<int>(std::ceil(sweep / (std::numbers::pi / 90.0))));
-  const double sign = p.type == MILLSIM_ARC ? 1.0 : -1.0;
-  for (int k = 0; k < pieces; ++k) {
-    const double a = a0 + sign * sweep * k / pieces;
-    out.push_back({p.cx + rho * std::cos(a), p.cy + rho * std::sin(a)});
-  }
+  // Pieces of at most 2 degrees.
+  const int pieces = std::max(1, static_cast<int>(std::ceil(arc_sweep(p) / (two_pi / 180.0))));
+  for (int k = 0; k < pieces; ++k)
+    out.push_back(point_at(p, static_cast<double>(k) / pieces));
 }
 
 } // namespace

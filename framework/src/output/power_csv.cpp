@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.hpp"
 #include "output/power_figures.hpp"
+#include "setup/mill_setup.hpp"
 
 #include <sstream>
 
@@ -23,8 +24,9 @@ void PowerCsv::add(const RevolutionRecord& r) {
   const RevolutionPower p = revolution_power(r);
   std::ostringstream row;
   row.precision(10);
+  const double kw = mill_kw_per_slice_w(mass_scale_);
   row << r.index << ',' << (r.measured ? 1 : 0) << ',' << r.t_begin << ',' << r.t_end << ','
-      << p.dissipation * mass_scale_ / 1000.0 << ',' << p.torque * mass_scale_ / 1000.0 << ','
+      << p.dissipation * kw << ',' << p.torque * kw << ','
       << p.dissipation << ',' << p.torque;
   for (const double w : p.by_class) row << ',' << w;
   for (const double w : p.by_mode) row << ',' << w;

@@ -10,7 +10,7 @@ namespace millsim {
 
 toml::table summary_table(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,
                           const RunTiming& timing) {
-  const double kw = model.mass_scale / 1000.0;
+  const double kw = mill_kw_per_slice_w(model.mass_scale);
   toml::table by_class, by_mode;
   for (int c = 0; c < pair_class_count; ++c)
     by_class.insert(pair_class_names[c], power.by_class[c]);
@@ -89,7 +89,7 @@ std::string summary_json(const toml::table& summary) {
 
 std::string summary_text(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,
                          const RunTiming& timing) {
-  const double kw = model.mass_scale / 1000.0;
+  const double kw = mill_kw_per_slice_w(model.mass_scale);
   std::string out;
   out += fmt::format(
       "mill {:.3f} m x {:.3f} m, {:.0f} % filling, {:.1f} rpm ({:.0f} % critical), {} balls\n",

@@ -50,7 +50,7 @@ StepRun run_at(const SceneSpec& scene, const MillModel& model) {
   };
   simulate(scene, model, hooks);
   StepRun run{scene.time_step, {}};
-  const double kw = model.mass_scale / 1000.0;
+  const double kw = mill_kw_per_slice_w(model.mass_scale);
   for (const int n : prefix_lengths(static_cast<int>(measured.size()))) {
     const PowerFigures p = power_figures({measured.begin(), measured.begin() + n});
     run.prefixes.push_back({n, p.dissipation.mean * kw, p.dissipation.ci95 * kw,

@@ -1,6 +1,7 @@
 #include "scene/liner_profile.hpp"
 
 #include "core/liner.hpp"
+#include "core/outline.hpp"
 #include "core/outline_check.hpp"
 #include "scene/scene_error.hpp"
 
@@ -11,7 +12,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -97,19 +97,6 @@ millsim_primitive piece(const std::filesystem::path& file, const Row& a, const R
   return {a.radius > 0.0 ? MILLSIM_ARC : MILLSIM_ARC_CW, a.surface, a.x, a.y, b.x, b.y, cx, cy};
 }
 
-// Point at fraction u in [0, 1] along a piece.
-std::array<double, 2> point_at(const millsim_primitive& p, double u) {
-  if (p.type == MILLSIM_SEGMENT) return {p.x0 + u * (p.x1 - p.x0), p.y0 + u * (p.y1 - p.y0)};
-  const double two_pi = 2.0 * std::numbers::pi;
-  const double rho = std::hypot(p.x0 - p.cx, p.y0 - p.cy);
-  const double a0 = std::atan2(p.y0 - p.cy, p.x0 - p.cx);
-  const double d = std::atan2(p.y1 - p.cy, p.x1 - p.cx) - a0;
-  const double sweep =
-      p.type == MILLSIM_ARC ? std::fmod(d + two_pi, two_pi) : -std::fmod(-d + two_pi, two_pi);
-  const double a = a0 + u * sweep;
-  return {p.cx + rho * std::cos(a), p.cy + rho * std::sin(a)};
-}
-
 constexpr int samples_per_piece = 256;
 
 // Farthest point of a piece from the axis [m], sampled (the arcs are shorter arcs, so 256
@@ -125,7 +112,6 @@ double farthest(const millsim_primitive& p) {
 
 // Turns the outline makes round the axis: the polar angle's change summed over samples.
 double turns_round_axis(const std::vector<millsim_primitive>& outline) {
-  const double two_pi = 2.0 * std::numbers::pi;
   double total = 0.0;
   for (const auto& p : outline) {
     auto before = point_at(p, 0.0);

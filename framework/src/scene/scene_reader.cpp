@@ -1,5 +1,6 @@
 #include "scene/scene_reader.hpp"
 
+#include "core/constants.hpp"
 #include "scene/liner_profile.hpp"
 #include "scene/table_reader.hpp"
 
@@ -15,7 +16,6 @@ namespace millsim {
 
 namespace {
 
-constexpr double standard_gravity = 9.81; // [m/s^2]
 const std::vector<std::string> known_tables = {"mill", "liner",   "charge", "contact",
                                                "run",  "plugins", "output"};
 

@@ -1,5 +1,6 @@
 #include "setup/mill_setup.hpp"
 
+#include "core/constants.hpp"
 #include "core/outline_check.hpp"
 #include "plugins/contact_model.hpp"
 #include "scene/scene_error.hpp"
@@ -15,12 +16,6 @@
 namespace millsim {
 
 namespace {
-
-constexpr double standard_gravity = 9.81; // [m/s^2]
-
-double inertia_factor(Inertia inertia) {
-  return inertia == Inertia::disc ? 0.5 : 0.4;
-}
 
 ContactModel make_model(const SceneSpec& scene, const PluginChoice& law, const char* table) {
   try {

@@ -36,6 +36,9 @@ struct MillModel {
   std::vector<PairRestitution> restitution; // start-up calibration, per pair class
 };
 
+// Whole-mill power [kW] per watt of slice power: the mill-to-slice mass ratio / 1000.
+inline double mill_kw_per_slice_w(double mass_scale) { return mass_scale / 1000.0; }
+
 // Builds the liner and the charge (placed at random, reproducible from run.seed), with the
 // contact laws' restitution calibrated to be realised (realise_restitution). Throws
 // SceneError when the time step is unstable, a restitution cannot be realised or the

@@ -28,7 +28,7 @@ CaseOutcome run_case(const StudyCase& c) {
   o.balls = c.model->balls;
   try {
     const SimulationResult r = simulate(c.scene, *c.model);
-    const double kw = c.model->mass_scale / 1000.0;
+    const double kw = mill_kw_per_slice_w(c.model->mass_scale);
     o.ok = true;
     o.power_kw = r.power.dissipation.mean * kw;
     o.power_kw_ci95 = r.power.dissipation.ci95 * kw;
