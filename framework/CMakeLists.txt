@@ -94,11 +94,12 @@ millsim_room(formulas
   PUBLIC tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt)
 
-# Pictures (Cairo): the mill, line plots, colour scales.
+# Pictures (Cairo): the mill, line plots, colour scales, the observers' results.
 millsim_room(draw
   SOURCES src/draw/colour_scale.cpp src/draw/picture_annotations.cpp src/draw/mill_picture.cpp
           src/draw/scene_view.cpp src/draw/snapshot_writer.cpp src/draw/line_plot.cpp
-  ROOMS setup scene core
+          src/draw/canvas.cpp src/draw/observer_pictures.cpp
+  ROOMS observe setup scene core
   PUBLIC PkgConfig::CAIRO
   PRIVATE fmt::fmt)
 
@@ -107,14 +108,14 @@ millsim_room(observe
   SOURCES src/observe/impact_spectra.cpp src/observe/liner_period.cpp src/observe/wear_map.cpp
           src/observe/charge_profile.cpp src/observe/morrell_angles.cpp
           src/observe/vtk_series.cpp src/observe/observe_files.cpp
-  ROOMS draw io core
-  PRIVATE fmt::fmt PkgConfig::CAIRO)
+  ROOMS io core
+  PRIVATE fmt::fmt)
 
 # What a run writes: power.csv, summary.json, the observers' files.
 millsim_room(output
   SOURCES src/output/power_figures.cpp src/output/power_csv.cpp src/output/summary.cpp
           src/output/observer_set.cpp
-  ROOMS observe setup formulas scene core stats io
+  ROOMS draw observe setup formulas scene core stats io
   PUBLIC tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt)
 

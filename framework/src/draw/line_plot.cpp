@@ -1,14 +1,14 @@
 #include "draw/line_plot.hpp"
 
+#include "draw/canvas.hpp"
+
 #include <cairo.h>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <numbers>
-#include <stdexcept>
 
 namespace millsim {
 
@@ -69,13 +69,8 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 }
 
 void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-      cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height), cairo_surface_destroy);
-  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> context(cairo_create(surface.get()),
-                                                             cairo_destroy);
-  cairo_t* cr = context.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  const render::Canvas canvas(width, height);
+  cairo_t* cr = canvas.cr();
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 
   Range xr, yr;
@@ -180,13 +175,7 @@ void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
     ly += 18;
   }
 
-  cairo_surface_flush(surface.get());
-  // Written beside the file and renamed over it: a reader never sees half a PNG.
-  std::filesystem::path temporary = file;
-  temporary += ".tmp";
-  if (cairo_surface_write_to_png(surface.get(), temporary.c_str()) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot write the plot " + temporary.string());
-  std::filesystem::rename(temporary, file);
+  canvas.write_png(file);
 }
 
 } // namespace millsim

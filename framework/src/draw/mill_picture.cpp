@@ -1,6 +1,7 @@
 #include "draw/mill_picture.hpp"
 
 #include "core/outline.hpp"
+#include "draw/canvas.hpp"
 #include "draw/colour_scale.hpp"
 #include "draw/picture_annotations.hpp"
 
@@ -8,8 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
-#include <stdexcept>
 
 namespace millsim::render {
 
@@ -49,14 +48,8 @@ std::size_t size_class(const std::vector<double>& diameters, double radius) {
 
 void write_mill_png(const MillView& view, const std::filesystem::path& file, int pixels) {
   const int legend = 190, caption = 50;
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-      cairo_image_surface_create(CAIRO_FORMAT_RGB24, pixels + legend, pixels + caption),
-      &cairo_surface_destroy);
-  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> context(cairo_create(surface.get()),
-                                                             &cairo_destroy);
-  cairo_t* cr = context.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  const Canvas canvas(pixels + legend, pixels + caption);
+  cairo_t* cr = canvas.cr();
 
   // Mill coordinates: the axis at the picture's centre, y up, the shell 6 % inside the edge
   // (the steel ring outside it is drawn 4 % thick).
@@ -110,9 +103,7 @@ void write_mill_png(const MillView& view, const std::filesystem::path& file, int
   draw_scale_bar(cr, scale, view.shell_radius, pixels + 10.0, pixels - 30.0);
   draw_caption(cr, view.caption, 20.0, pixels + 0.6 * caption);
 
-  cairo_surface_flush(surface.get());
-  if (cairo_surface_write_to_png(surface.get(), file.string().c_str()) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot write the picture " + file.string());
+  canvas.write_png(file);
 }
 
 } // namespace millsim::render

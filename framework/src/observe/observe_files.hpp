@@ -1,4 +1,4 @@
-// The observers' result files: CSV text and PNG pictures.
+// The observers' result files as CSV text (draw/observer_pictures.hpp draws them).
 #pragma once
 
 #include "observe/charge_profile.hpp"
@@ -6,7 +6,6 @@
 #include "observe/morrell_angles.hpp"
 #include "observe/wear_map.hpp"
 
-#include <filesystem>
 #include <string>
 
 namespace millsim::observe {
@@ -15,21 +14,5 @@ namespace millsim::observe {
 std::string spectra_csv(const SpectraResult& r, double scale);
 std::string wear_csv(const WearResult& r, double scale, double mill_length);
 std::string occupancy_csv(const OccupancyGrid& g);
-
-// Density (power per decade) and cumulative fraction of the power, by collision energy and by
-// impact velocity: impact_energy.png and impact_velocity.png.
-void write_spectra_pngs(const SpectraResult& r, double scale, const std::filesystem::path& dir);
-// The liner (whole outline, every period showing the averaged map) coloured by wear power
-// per unit liner area; corners as dots.
-void write_wear_png(const WearResult& r, const WearMap& map, double scale, double mill_length,
-                    double shell_radius, const std::filesystem::path& file);
-// The same unrolled: normal and shear power per liner area along one period (corners, which
-// have no length, are left out; they are in the CSV).
-void write_wear_profile_png(const WearResult& r, double scale, double mill_length,
-                            const std::filesystem::path& file);
-// The occupancy (viridis) with the toe, shoulder, probe circle, centre of gravity and Morrell's
-// angles marked.
-void write_profile_png(const OccupancyGrid& g, const ChargeShape& shape, const MorrellAngles& m,
-                       double shell_radius, const std::filesystem::path& file);
 
 } // namespace millsim::observe

@@ -1,8 +1,9 @@
 #include "output/observer_set.hpp"
 
+#include "draw/observer_pictures.hpp"
+#include "io/atomic_file.hpp"
 #include "observe/morrell_angles.hpp"
 #include "observe/observe_files.hpp"
-#include "io/atomic_file.hpp"
 
 #include <algorithm>
 #include <numbers>
