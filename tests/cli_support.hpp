@@ -18,15 +18,19 @@ struct CliResult {
   std::string output; // stdout and stderr
 };
 
-inline CliResult run_millsim(const std::string& args) {
-  const std::string command = std::string(MILLSIM_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+// A shell command line, its stderr merged into the output.
+inline CliResult run_shell(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   std::string output;
   std::array<char, 4096> buffer{};
   while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe))
     output.append(buffer.data(), n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+inline CliResult run_millsim(const std::string& args) {
+  return run_shell(std::string(MILLSIM_CLI) + " " + args);
 }
 
 inline std::string read_text(const std::filesystem::path& p) {

@@ -1,15 +1,13 @@
 // Deliberately broken plugins (tests/broken_plugins/) are refused or contained, each with a
 // message that names the file and the fix.
+#include "cli_support.hpp"
 #include "plugins/contact_model.hpp"
 #include "plugins/plugin_registry.hpp"
 
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <string>
-#include <sys/wait.h>
 
 namespace millsim {
 namespace {
@@ -107,28 +105,13 @@ TEST(BrokenPlugins, AWrongParameterCountIsRefused) {
                PluginError);
 }
 
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result run(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe))
-    output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
 TEST(BrokenPlugins, ALawReturningNanStopsTheRunWithExitThree) {
   const fs::path out = fs::temp_directory_path() / "millsim_nan_law";
   fs::remove_all(out);
-  const Result r =
-      run("MILLSIM_PLUGIN_PATH=" + (broken_dir / "nan_forces").string() + " " + MILLSIM_CLI +
-          " run " + MILLSIM_SOURCE_DIR +
-          "/tests/scenes/small_mill.toml --set contact.law=nan_forces --output " + out.string());
+  const test::CliResult r = test::run_shell(
+      "MILLSIM_PLUGIN_PATH=" + (broken_dir / "nan_forces").string() + " " + MILLSIM_CLI + " run " +
+      MILLSIM_SOURCE_DIR + "/tests/scenes/small_mill.toml --set contact.law=nan_forces --output " +
+      out.string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("contact law 'nan_forces'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;
@@ -137,8 +120,9 @@ TEST(BrokenPlugins, ALawReturningNanStopsTheRunWithExitThree) {
 }
 
 TEST(BrokenPlugins, MillsimPluginsListsTheRefusals) {
-  const Result r = run("MILLSIM_PLUGIN_PATH=" + (broken_dir / "wrong_abi_major").string() + ":" +
-                       (broken_dir / "twin_a").string() + " " + MILLSIM_CLI + " plugins");
+  const test::CliResult r =
+      test::run_shell("MILLSIM_PLUGIN_PATH=" + (broken_dir / "wrong_abi_major").string() + ":" +
+                      (broken_dir / "twin_a").string() + " " + MILLSIM_CLI + " plugins");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(
       r.output.find(

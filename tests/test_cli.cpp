@@ -1,9 +1,9 @@
 // The millsim command line: exit codes, messages, outputs and run-to-run determinism.
+#include "cli_support.hpp"
+
 #include <gtest/gtest.h>
 
-#include <array>
 #include <csignal>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -14,40 +14,12 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int code;
-  std::string output; // stdout and stderr
-};
-
-Result millsim(const std::string& args) {
-  const std::string command = std::string(MILLSIM_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe))
-    output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("millsim_cli_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+using namespace millsim::test;
 
 const std::string small_mill = MILLSIM_SOURCE_DIR "/tests/scenes/small_mill.toml";
 
 TEST(Cli, CheckPrintsTheResolvedSceneAndTimeSteps) {
-  const Result r = millsim("check " + small_mill);
+  const CliResult r = run_millsim("check " + small_mill);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("valid"), std::string::npos);
   EXPECT_NE(r.output.find("normal_stiffness = 400000"), std::string::npos) << r.output;
@@ -56,24 +28,24 @@ TEST(Cli, CheckPrintsTheResolvedSceneAndTimeSteps) {
 }
 
 TEST(Cli, BadInputExitsWithCodeTwoNamingFileLineAndKey) {
-  const fs::path dir = fresh_dir("bad_input");
+  const fs::path dir = fresh_test_dir("bad_input");
   fs::create_directories(dir);
-  std::string text = read(small_mill);
+  std::string text = read_text(small_mill);
   text.replace(text.find("filling = 0.3"), 13, "filing = 0.3");
   std::ofstream(dir / "typo.toml") << text;
-  const Result r = millsim("check " + (dir / "typo.toml").string());
+  const CliResult r = run_millsim("check " + (dir / "typo.toml").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("typo.toml:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("charge.filing"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("did you mean 'filling'"), std::string::npos) << r.output;
 
-  const Result missing = millsim("check " + (dir / "nothing.toml").string());
+  const CliResult missing = run_millsim("check " + (dir / "nothing.toml").string());
   EXPECT_EQ(missing.code, 2) << missing.output;
   EXPECT_NE(missing.output.find("cannot open"), std::string::npos) << missing.output;
 
   const fs::path out = dir / "out";
-  const Result run =
-      millsim("run " + small_mill + " --set contact.restitution=2 -o " + out.string());
+  const CliResult run =
+      run_millsim("run " + small_mill + " --set contact.restitution=2 -o " + out.string());
   EXPECT_EQ(run.code, 2) << run.output;
   EXPECT_NE(run.output.find("--set contact.restitution"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(out)) << "bad input must not create the output directory";
@@ -81,7 +53,7 @@ TEST(Cli, BadInputExitsWithCodeTwoNamingFileLineAndKey) {
 }
 
 TEST(Cli, PluginsListsLawsAndGeometriesWithUnits) {
-  const Result r = millsim("plugins");
+  const CliResult r = run_millsim("plugins");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("linear_spring_dashpot (contact law"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("rectangular_lifters (geometry"), std::string::npos) << r.output;
@@ -90,7 +62,7 @@ TEST(Cli, PluginsListsLawsAndGeometriesWithUnits) {
 }
 
 TEST(Cli, PluginsShowsVersionReferenceAndHistoryOfTheLaws) {
-  const Result r = millsim("plugins");
+  const CliResult r = run_millsim("plugins");
   EXPECT_EQ(r.code, 0) << r.output;
   for (const char* expected :
        {"hertz_mindlin (contact law 1.1.0, ABI 1.1)", "reference: Hertz (1882); Mindlin",
@@ -101,9 +73,9 @@ TEST(Cli, PluginsShowsVersionReferenceAndHistoryOfTheLaws) {
 }
 
 TEST(Cli, BlowUpExitsWithCodeThreeAndWritesNoSummary) {
-  const fs::path out = fresh_dir("blow_up");
-  const Result r =
-      millsim("run " + small_mill + " --set contact.normal_stiffness=20 -o " + out.string());
+  const fs::path out = fresh_test_dir("blow_up");
+  const CliResult r =
+      run_millsim("run " + small_mill + " --set contact.normal_stiffness=20 -o " + out.string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("blow-up"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
@@ -129,40 +101,41 @@ std::string without_timing(const std::string& json) {
 }
 
 TEST(Cli, RunWritesSummaryAndPowerTableIdenticallyRunToRun) {
-  const fs::path a = fresh_dir("run_a");
-  const fs::path b = fresh_dir("run_b");
-  const Result ra = millsim("run " + small_mill + " -o " + a.string());
-  const Result rb = millsim("run " + small_mill + " -o " + b.string());
+  const fs::path a = fresh_test_dir("run_a");
+  const fs::path b = fresh_test_dir("run_b");
+  const CliResult ra = run_millsim("run " + small_mill + " -o " + a.string());
+  const CliResult rb = run_millsim("run " + small_mill + " -o " + b.string());
   ASSERT_EQ(ra.code, 0) << ra.output;
   ASSERT_EQ(rb.code, 0) << rb.output;
   EXPECT_NE(ra.output.find("power (dissipation)"), std::string::npos) << ra.output;
-  const std::string summary = read(a / "summary.json");
+  const std::string summary = read_text(a / "summary.json");
   for (const char* key :
        {"power_kw", "power_kw_ci95", "power_torque_kw", "slice_power_w", "mill_diameter_m",
         "filling", "balls", "steps", "simulated_s", "wall_s", "particle_steps_per_s", "scene"})
     EXPECT_NE(summary.find(quoted(key)), std::string::npos) << key;
-  EXPECT_EQ(without_timing(summary), without_timing(read(b / "summary.json")));
-  EXPECT_EQ(read(a / "power.csv"), read(b / "power.csv"));
+  EXPECT_EQ(without_timing(summary), without_timing(read_text(b / "summary.json")));
+  EXPECT_EQ(read_text(a / "power.csv"), read_text(b / "power.csv"));
   // Header and one row per revolution.
-  const std::string csv = read(a / "power.csv");
+  const std::string csv = read_text(a / "power.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   fs::remove_all(a);
   fs::remove_all(b);
 }
 
 bool is_png(const fs::path& file) {
-  const std::string bytes = read(file);
+  const std::string bytes = read_text(file);
   return bytes.size() > 1000 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
 }
 
 TEST(Cli, SnapshotsAndLinerPicturesArePngFiles) {
-  const fs::path dir = fresh_dir("pictures");
-  const Result run = millsim("run " + small_mill + " --snapshot 0.5,1.0 -o " + dir.string());
+  const fs::path dir = fresh_test_dir("pictures");
+  const CliResult run = run_millsim("run " + small_mill + " --snapshot 0.5,1.0 -o " + dir.string());
   ASSERT_EQ(run.code, 0) << run.output;
   EXPECT_TRUE(is_png(dir / "snapshots" / "frame_0000.png"));
   EXPECT_TRUE(is_png(dir / "snapshots" / "frame_0001.png"));
   EXPECT_FALSE(fs::exists(dir / "snapshots" / "frame_0002.png"));
-  const Result render = millsim("render " + small_mill + " -o " + (dir / "liner.png").string());
+  const CliResult render =
+      run_millsim("render " + small_mill + " -o " + (dir / "liner.png").string());
   ASSERT_EQ(render.code, 0) << render.output;
   EXPECT_TRUE(is_png(dir / "liner.png"));
   fs::remove_all(dir);
@@ -171,24 +144,25 @@ TEST(Cli, SnapshotsAndLinerPicturesArePngFiles) {
 // SIGKILL at a random moment, then --resume: the final numbers equal an uninterrupted run.
 TEST(Cli, KilledRunResumesToTheUninterruptedNumbers) {
   const std::string scene = small_mill + " --set run.revolutions=4";
-  const fs::path whole = fresh_dir("whole");
-  ASSERT_EQ(millsim("run " + scene + " -o " + whole.string()).code, 0);
+  const fs::path whole = fresh_test_dir("whole");
+  ASSERT_EQ(run_millsim("run " + scene + " -o " + whole.string()).code, 0);
   std::random_device seed;
   std::mt19937 rng(seed());
   std::uniform_int_distribution<int> delay_ms(100, 800);
   for (int attempt = 0; attempt < 2; ++attempt) {
-    const fs::path dir = fresh_dir("killed");
+    const fs::path dir = fresh_test_dir("killed");
     const int ms = delay_ms(rng);
     const std::string killed = "timeout -s KILL " + std::to_string(ms / 1000.0) + " " +
                                MILLSIM_CLI + " run " + scene + " -o " + dir.string() +
                                " > /dev/null 2>&1";
     ASSERT_NE(std::system(killed.c_str()), -1);
-    const Result resumed = millsim("run " + scene + " --resume -o " + dir.string());
+    const CliResult resumed = run_millsim("run " + scene + " --resume -o " + dir.string());
     ASSERT_EQ(resumed.code, 0) << "killed after " << ms << " ms: " << resumed.output;
-    EXPECT_EQ(without_timing(read(dir / "summary.json")),
-              without_timing(read(whole / "summary.json")))
+    EXPECT_EQ(without_timing(read_text(dir / "summary.json")),
+              without_timing(read_text(whole / "summary.json")))
         << "killed after " << ms << " ms";
-    EXPECT_EQ(read(dir / "power.csv"), read(whole / "power.csv")) << "killed after " << ms << " ms";
+    EXPECT_EQ(read_text(dir / "power.csv"), read_text(whole / "power.csv"))
+        << "killed after " << ms << " ms";
     EXPECT_FALSE(fs::exists(dir / "checkpoint.bin"));
     fs::remove_all(dir);
   }
@@ -198,7 +172,7 @@ TEST(Cli, KilledRunResumesToTheUninterruptedNumbers) {
 // SIGINT stops after the current step with a checkpoint and a summary marked incomplete.
 TEST(Cli, InterruptedRunWritesCheckpointAndIncompleteSummary) {
   // Long enough (about 4 s here) that the interrupt after 1 s always lands mid-run.
-  const fs::path dir = fresh_dir("interrupted");
+  const fs::path dir = fresh_test_dir("interrupted");
   const std::string scene = small_mill + " --set run.revolutions=40";
   const std::string interrupted = "timeout --preserve-status -s INT 1 " +
                                   std::string(MILLSIM_CLI) + " run " + scene + " -o " +
@@ -207,15 +181,15 @@ TEST(Cli, InterruptedRunWritesCheckpointAndIncompleteSummary) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
   EXPECT_TRUE(fs::exists(dir / "checkpoint.bin"));
-  EXPECT_NE(read(dir / "summary.json").find("\"complete\" : false"), std::string::npos)
-      << read(dir / "summary.json");
-  const Result other =
-      millsim("run " + scene + " --set contact.friction=0.1 --resume -o " + dir.string());
+  EXPECT_NE(read_text(dir / "summary.json").find("\"complete\" : false"), std::string::npos)
+      << read_text(dir / "summary.json");
+  const CliResult other =
+      run_millsim("run " + scene + " --set contact.friction=0.1 --resume -o " + dir.string());
   EXPECT_EQ(other.code, 2) << other.output;
   EXPECT_NE(other.output.find("another scene"), std::string::npos) << other.output;
-  const Result resumed = millsim("run " + scene + " --resume -o " + dir.string());
+  const CliResult resumed = run_millsim("run " + scene + " --resume -o " + dir.string());
   EXPECT_EQ(resumed.code, 0) << resumed.output;
-  EXPECT_NE(read(dir / "summary.json").find("\"complete\" : true"), std::string::npos);
+  EXPECT_NE(read_text(dir / "summary.json").find("\"complete\" : true"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -54,27 +54,6 @@ double predicted_contact_time(const ContactModel& law, double m_eff, double r_ef
   return law.time_scales(m_eff, m_eff / 3.0, r_eff, v).contact_time;
 }
 
-// Steps until a contact has come and gone (plus five steps). Returns the steps in contact.
-int run_one_collision(Engine& engine, const std::function<double(const Engine&)>& overlap,
-                      const std::function<void(const Engine&)>& each, int max_steps) {
-  int in_contact = 0;
-  bool started = false;
-  int after = 0;
-  for (int s = 0; s < max_steps && after < 5; ++s) {
-    engine.step();
-    if (overlap(engine) > 0.0) {
-      ++in_contact;
-      started = true;
-    } else if (started) {
-      ++after;
-    }
-    if (each) each(engine);
-  }
-  EXPECT_TRUE(started) << "the bodies never touched";
-  EXPECT_GE(after, 5) << "the contact did not end within " << max_steps << " steps";
-  return in_contact;
-}
-
 double pair_overlap(const Engine& en) {
   const Balls& b = en.balls();
   return b.radius[0] + b.radius[1] - std::hypot(b.x[0] - b.x[1], b.y[0] - b.y[1]);

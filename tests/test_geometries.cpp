@@ -339,18 +339,8 @@ TEST_P(LifterCorner, SettledDiscCarriesItsWeightWithTwoForces) {
   const double yc = 0.5 * g.base_width + r + gap; // clear of every face at the base
   const double xc = std::sqrt(std::pow(shell_radius - r - gap, 2) - yc * yc);
   const Point c = rotate({xc, yc}, g.offset);
-  EngineSetup s;
-  s.balls = make_balls(1, d);
-  s.balls.x << c[0];
-  s.balls.y << c[1];
-  s.liner = g.outline();
-  s.ball_ball = linear_law(4e5, 3e5, 0.3, mu);
-  s.ball_liner = s.ball_ball;
-  s.time_step = linear_contact_time(4e5, sphere_mass(d), 0.3) / 50.0;
-  Engine en(std::move(s));
-  const int steps = static_cast<int>(2.0 / en.time_step());
-  for (int k = 0; k < steps; ++k)
-    en.step();
+  const auto settled = settled_disc(g.outline(), c, d, mu, 2.0);
+  const Engine& en = *settled;
   const double x = en.balls().x[0], y = en.balls().y[0];
   EXPECT_LT(std::hypot(en.balls().vx[0], en.balls().vy[0]), 1e-5);
   std::vector<LinerTouch> touches;

@@ -26,30 +26,6 @@ double ball_mass() {
   return sphere_mass(diameter);
 }
 
-// Steps the engine until a contact has come and gone (plus a few steps), calling `each`
-// after every step with the overlap computed here from the positions. Returns the number
-// of steps with a positive overlap.
-int run_one_collision(Engine& engine, const std::function<double(const Engine&)>& overlap,
-                      const std::function<void(const Engine&)>& each, int max_steps) {
-  int in_contact = 0;
-  bool started = false;
-  int after = 0;
-  for (int s = 0; s < max_steps && after < 5; ++s) {
-    engine.step();
-    const double d = overlap(engine);
-    if (d > 0.0) {
-      ++in_contact;
-      started = true;
-    } else if (started) {
-      ++after;
-    }
-    if (each) each(engine);
-  }
-  EXPECT_TRUE(started) << "the bodies never touched";
-  EXPECT_GE(after, 5) << "the contact did not end within " << max_steps << " steps";
-  return in_contact;
-}
-
 // Two equal discs meeting head-on along x at relative speed 2 v.
 struct HeadOn {
   Engine engine;

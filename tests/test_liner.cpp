@@ -499,18 +499,8 @@ Settled settle_in_corner(double mu) {
   const double yc = g.w2() + r + gap;
   const double xc = std::sqrt(std::pow(shell_radius - r - gap, 2) - yc * yc);
   const Point c = g.to_mill({xc, yc}, 0);
-  EngineSetup s;
-  s.balls = make_balls(1, d);
-  s.balls.x << c[0];
-  s.balls.y << c[1];
-  s.liner = g.outline();
-  s.ball_ball = linear_law(4e5, 3e5, 0.3, mu);
-  s.ball_liner = s.ball_ball;
-  s.time_step = linear_contact_time(4e5, sphere_mass(d), 0.3) / 50.0;
-  Engine en(std::move(s));
-  const int steps = static_cast<int>(1.5 / en.time_step());
-  for (int k = 0; k < steps; ++k)
-    en.step();
+  const auto settled = settled_disc(g.outline(), c, d, mu, 1.5);
+  const Engine& en = *settled;
   Settled out;
   out.contacts = en.contacts();
   out.x = en.balls().x[0];

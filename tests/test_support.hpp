@@ -8,8 +8,12 @@
 
 #include <millsim/plugin_api.h>
 
+#include <gtest/gtest.h>
+
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -115,6 +119,27 @@ inline double linear_contact_time(double k_n, double m_eff, double e) {
   return std::numbers::pi * std::sqrt(m_eff / k_n) / std::sqrt(1.0 - z * z);
 }
 
+// One disc of diameter d [m] released at c [m, mill frame] inside `liner` under gravity and
+// left to settle for `seconds` [s]: linear law (k_n 4e5, k_t 3e5, e 0.3, friction mu) at a
+// fiftieth of its contact time. The engine afterwards (corner-settling tests).
+inline std::unique_ptr<Engine> settled_disc(std::vector<millsim_primitive> liner,
+                                            std::array<double, 2> c, double d, double mu,
+                                            double seconds) {
+  EngineSetup s;
+  s.balls = make_balls(1, d);
+  s.balls.x << c[0];
+  s.balls.y << c[1];
+  s.liner = std::move(liner);
+  s.ball_ball = linear_law(4e5, 3e5, 0.3, mu);
+  s.ball_liner = s.ball_ball;
+  s.time_step = linear_contact_time(4e5, sphere_mass(d), 0.3) / 50.0;
+  auto en = std::make_unique<Engine>(std::move(s));
+  const int steps = static_cast<int>(seconds / en->time_step());
+  for (int k = 0; k < steps; ++k)
+    en->step();
+  return en;
+}
+
 // Kinetic energy, translation and rotation, computed here rather than by the engine [J].
 inline double kinetic_energy(const Balls& b) {
   double sum = 0.0;
@@ -129,6 +154,30 @@ inline std::string sci(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3e", v);
   return text;
+}
+
+// Steps the engine until a contact has come and gone (plus a few steps), calling `each`
+// after every step with the overlap computed here from the positions. Returns the number
+// of steps with a positive overlap.
+inline int run_one_collision(Engine& engine, const std::function<double(const Engine&)>& overlap,
+                             const std::function<void(const Engine&)>& each, int max_steps) {
+  int in_contact = 0;
+  bool started = false;
+  int after = 0;
+  for (int s = 0; s < max_steps && after < 5; ++s) {
+    engine.step();
+    const double d = overlap(engine);
+    if (d > 0.0) {
+      ++in_contact;
+      started = true;
+    } else if (started) {
+      ++after;
+    }
+    if (each) each(engine);
+  }
+  EXPECT_TRUE(started) << "the bodies never touched";
+  EXPECT_GE(after, 5) << "the contact did not end within " << max_steps << " steps";
+  return in_contact;
 }
 
 } // namespace millsim::test

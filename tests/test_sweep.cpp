@@ -1,44 +1,18 @@
 // millsim sweep and millsim formulas as a user runs them: outputs, determinism across
 // threads (and MPI ranks when built with MPI), resuming an interrupted study.
+#include "cli_support.hpp"
+
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result shell(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe))
-    output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-Result millsim(const std::string& args) {
-  return shell(std::string(MILLSIM_CLI) + " " + args);
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using namespace millsim::test;
 
 // results.csv without its last column, wall_s: the part that must not vary between runs.
 std::string without_wall_time(const std::string& csv) {
@@ -74,23 +48,25 @@ int lines(const std::string& text) {
 TEST(Sweep, OneAndTwoThreadsWriteTheSameResults) {
   const fs::path dir = fresh_dir("threads");
   const fs::path study = write_study(dir);
-  const Result one = millsim("sweep " + study.string() + " -j 1 -o " + (dir / "one").string());
+  const CliResult one =
+      run_millsim("sweep " + study.string() + " -j 1 -o " + (dir / "one").string());
   ASSERT_EQ(one.code, 0) << one.output;
-  const Result two = millsim("sweep " + study.string() + " -j 2 -o " + (dir / "two").string());
+  const CliResult two =
+      run_millsim("sweep " + study.string() + " -j 2 -o " + (dir / "two").string());
   ASSERT_EQ(two.code, 0) << two.output;
-  const std::string csv = read(dir / "one" / "results.csv");
+  const std::string csv = read_text(dir / "one" / "results.csv");
   EXPECT_EQ(lines(csv), 5) << csv;
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "case,id,charge.filling,liner.count,seed,status,power_kw,power_kw_ci95,"
             "power_torque_kw,estimate_gap,balls,bond_kw,torque_arm_kw,wall_s");
   EXPECT_NE(csv.find("\n1,"), std::string::npos);
   EXPECT_NE(csv.find(",ok,"), std::string::npos);
-  EXPECT_EQ(without_wall_time(csv), without_wall_time(read(dir / "two" / "results.csv")));
+  EXPECT_EQ(without_wall_time(csv), without_wall_time(read_text(dir / "two" / "results.csv")));
   EXPECT_TRUE(fs::exists(dir / "one" / "charge.filling.png"));
   EXPECT_TRUE(fs::exists(dir / "one" / "liner.count.png"));
   int summaries = 0;
   for (const auto& entry : fs::directory_iterator(dir / "one" / "cases")) {
-    const std::string summary = read(entry.path() / "summary.json");
+    const std::string summary = read_text(entry.path() / "summary.json");
     EXPECT_NE(summary.find("\"empirical\""), std::string::npos);
     ++summaries;
   }
@@ -104,8 +80,8 @@ TEST(Sweep, ARerunRunsOnlyTheCasesWithoutAResult) {
   const fs::path dir = fresh_dir("resume");
   const fs::path study = write_study(dir);
   const fs::path out = dir / "out";
-  ASSERT_EQ(millsim("sweep " + study.string() + " -j 1 -o " + out.string()).code, 0);
-  const std::string first = read(out / "results.csv");
+  ASSERT_EQ(run_millsim("sweep " + study.string() + " -j 1 -o " + out.string()).code, 0);
+  const std::string first = read_text(out / "results.csv");
 
   // As if the sweep had been killed before the second case finished.
   std::stringstream rows(first);
@@ -119,18 +95,18 @@ TEST(Sweep, ARerunRunsOnlyTheCasesWithoutAResult) {
   for (const auto& entry : fs::directory_iterator(out / "cases"))
     kept[entry.path().filename()] = fs::last_write_time(entry.path() / "result.toml");
 
-  const Result again = millsim("sweep " + study.string() + " -j 1 -o " + out.string());
+  const CliResult again = run_millsim("sweep " + study.string() + " -j 1 -o " + out.string());
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find("cases 4/4 done (3 found finished)"), std::string::npos)
       << again.output;
   EXPECT_TRUE(fs::exists(out / "cases" / lost / "summary.json"));
   for (const auto& [id, time] : kept)
     EXPECT_EQ(fs::last_write_time(out / "cases" / id / "result.toml"), time) << id << " rerun";
-  EXPECT_EQ(without_wall_time(read(out / "results.csv")), without_wall_time(first));
+  EXPECT_EQ(without_wall_time(read_text(out / "results.csv")), without_wall_time(first));
 
   // A changed study is a different set of scenes: nothing stored applies.
   const fs::path changed = write_study(dir / "changed", "set = [\"contact.friction=0.4\"]\n");
-  const Result fresh = millsim("sweep " + changed.string() + " -j 2 -o " + out.string());
+  const CliResult fresh = run_millsim("sweep " + changed.string() + " -j 2 -o " + out.string());
   ASSERT_EQ(fresh.code, 0) << fresh.output;
   EXPECT_NE(fresh.output.find("cases 4/4 done (0 found finished)"), std::string::npos)
       << fresh.output;
@@ -140,7 +116,7 @@ TEST(Sweep, ARerunRunsOnlyTheCasesWithoutAResult) {
 TEST(Sweep, ABadStudyIsRefusedBeforeAnythingRuns) {
   const fs::path dir = fresh_dir("bad");
   const fs::path study = write_study(dir, "set = [\"contact.restitution=2\"]\n");
-  const Result r = millsim("sweep " + study.string() + " -o " + (dir / "out").string());
+  const CliResult r = run_millsim("sweep " + study.string() + " -o " + (dir / "out").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("study.toml:3:"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
@@ -153,22 +129,22 @@ TEST(Sweep, ACaseThatBlowsUpIsRecordedAndTheOthersFinish) {
   std::ofstream(dir / "study.toml") << "base = \"" << small_mill << "\"\n"
                                     << "[[axis]]\nkey = \"contact.normal_stiffness\"\n"
                                        "values = [20.0, 4e5]\n";
-  const Result r =
-      millsim("sweep " + (dir / "study.toml").string() + " -o " + (dir / "out").string());
+  const CliResult r =
+      run_millsim("sweep " + (dir / "study.toml").string() + " -o " + (dir / "out").string());
   EXPECT_EQ(r.code, 3) << r.output;
-  const std::string csv = read(dir / "out" / "results.csv");
+  const std::string csv = read_text(dir / "out" / "results.csv");
   EXPECT_NE(csv.find("\n1,"), std::string::npos);
   EXPECT_NE(csv.find(",unstable,,,,,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",ok,"), std::string::npos) << csv;
   // A blow-up is a result too: the rerun does not repeat it.
-  const Result again =
-      millsim("sweep " + (dir / "study.toml").string() + " -o " + (dir / "out").string());
+  const CliResult again =
+      run_millsim("sweep " + (dir / "study.toml").string() + " -o " + (dir / "out").string());
   EXPECT_NE(again.output.find("(2 found finished)"), std::string::npos) << again.output;
   fs::remove_all(dir);
 }
 
 TEST(Formulas, CommandPrintsBondAndTorqueArm) {
-  const Result r = millsim("formulas " + small_mill);
+  const CliResult r = run_millsim("formulas " + small_mill);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("Bond"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("torque arm"), std::string::npos) << r.output;
@@ -179,14 +155,15 @@ TEST(Formulas, CommandPrintsBondAndTorqueArm) {
 TEST(Sweep, TwoMpiRanksWriteTheSameResultsAsOneThread) {
   const fs::path dir = fresh_dir("mpi");
   const fs::path study = write_study(dir);
-  ASSERT_EQ(millsim("sweep " + study.string() + " -j 1 -o " + (dir / "serial").string()).code, 0);
-  const Result mpi =
-      shell(std::string(MILLSIM_MPIEXEC) + " --oversubscribe --allow-run-as-root -n 2 " +
-            MILLSIM_CLI + " sweep " + study.string() + " -j 1 -o " + (dir / "mpi").string());
+  ASSERT_EQ(run_millsim("sweep " + study.string() + " -j 1 -o " + (dir / "serial").string()).code,
+            0);
+  const CliResult mpi =
+      run_shell(std::string(MILLSIM_MPIEXEC) + " --oversubscribe --allow-run-as-root -n 2 " +
+                MILLSIM_CLI + " sweep " + study.string() + " -j 1 -o " + (dir / "mpi").string());
   ASSERT_EQ(mpi.code, 0) << mpi.output;
   EXPECT_NE(mpi.output.find("on 2 rank(s)"), std::string::npos) << mpi.output;
-  EXPECT_EQ(without_wall_time(read(dir / "mpi" / "results.csv")),
-            without_wall_time(read(dir / "serial" / "results.csv")));
+  EXPECT_EQ(without_wall_time(read_text(dir / "mpi" / "results.csv")),
+            without_wall_time(read_text(dir / "serial" / "results.csv")));
   fs::remove_all(dir);
 }
 #endif

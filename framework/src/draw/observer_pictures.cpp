@@ -23,6 +23,16 @@ constexpr std::array<std::array<double, 3>, pair_class_count> class_colour = {
 using render::Canvas;
 using render::label;
 
+// Saves the state and sets the mill frame [m] on a square of `pixels` px: the axis at its
+// centre, y up, 8 % margin round the shell. Returns the width of a pixel [m].
+double enter_mill_frame(cairo_t* cr, int pixels, double shell_radius) {
+  const double px_per_m = 0.5 * pixels / (1.08 * shell_radius);
+  cairo_save(cr);
+  cairo_translate(cr, 0.5 * pixels, 0.5 * pixels);
+  cairo_scale(cr, px_per_m, -px_per_m);
+  return 1.0 / px_per_m;
+}
+
 void spectrum_pngs(const SpectraResult& r, double scale, const LogBins& bins,
                    const std::array<Spectrum, pair_class_count>& spectra, const std::string& what,
                    const std::filesystem::path& file) {
@@ -96,11 +106,7 @@ void write_wear_png(const WearResult& r, const WearMap& map, double scale, doubl
   }
   const Canvas canvas(pixels + legend, pixels);
   cairo_t* cr = canvas.cr();
-  const double px_per_m = 0.5 * pixels / (1.08 * shell_radius);
-  cairo_save(cr);
-  cairo_translate(cr, 0.5 * pixels, 0.5 * pixels);
-  cairo_scale(cr, px_per_m, -px_per_m);
-  const double px = 1.0 / px_per_m;
+  const double px = enter_mill_frame(cr, pixels, shell_radius);
   const auto& outline = map.period().outline;
   const auto& lengths = map.period().length;
   for (size_t p = 0; p < outline.size(); ++p) {
@@ -191,11 +197,7 @@ void write_profile_png(const OccupancyGrid& g, const ChargeShape& shape, const M
   const int pixels = 800, legend = 220;
   const Canvas canvas(pixels + legend, pixels);
   cairo_t* cr = canvas.cr();
-  const double px_per_m = 0.5 * pixels / (1.08 * shell_radius);
-  cairo_save(cr);
-  cairo_translate(cr, 0.5 * pixels, 0.5 * pixels);
-  cairo_scale(cr, px_per_m, -px_per_m);
-  const double px = 1.0 / px_per_m;
+  const double px = enter_mill_frame(cr, pixels, shell_radius);
   double top = 0.0;
   for (const double v : g.value)
     top = std::max(top, v);
