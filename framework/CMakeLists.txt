@@ -119,6 +119,18 @@ add_library(millsim_study STATIC
 target_link_libraries(millsim_study PUBLIC millsim_core millsim_plot PRIVATE millsim_warnings
                       $<$<BOOL:${MILLSIM_WITH_MPI}>:MPI::MPI_CXX>)
 
+# Predictions with an uncertainty band: sampled designs of a scene's [uncertain] inputs run
+# as studies, quantile bands and sensitivity indices.
+add_library(millsim_uncertainty STATIC
+  src/uncertainty/latin_hypercube.cpp
+  src/uncertainty/sensitivity.cpp
+  src/uncertainty/uncertain_inputs.cpp
+  src/uncertainty/prediction_design.cpp
+  src/uncertainty/prediction.cpp
+)
+target_link_libraries(millsim_uncertainty PUBLIC millsim_study millsim_plot
+                      PRIVATE Boost::headers millsim_warnings)
+
 # The command-line program.
 add_executable(millsim
   src/cli/main.cpp
@@ -130,13 +142,16 @@ add_executable(millsim
   src/cli/render_command.cpp
   src/cli/sweep_progress.cpp
   src/cli/sweep_command.cpp
+  src/cli/sweep_jobs.cpp
+  src/cli/predict_command.cpp
   src/cli/formulas_command.cpp
   src/cli/time_step_warning.cpp
   src/cli/calibrate_power_command.cpp
   src/cli/convergence_command.cpp
   src/cli/calibrate_contact_command.cpp
 )
-target_link_libraries(millsim PRIVATE millsim_core millsim_render millsim_observe millsim_study CLI11::CLI11
+target_link_libraries(millsim PRIVATE millsim_core millsim_render millsim_observe millsim_study
+                      millsim_uncertainty CLI11::CLI11
                       millsim_warnings)
 add_dependencies(millsim linear_spring_dashpot hertz_mindlin rectangular_lifters
                  trapezoidal_lifters triangular_lifters semicircular_lifters)

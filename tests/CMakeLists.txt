@@ -33,8 +33,9 @@ add_executable(millsim_tests
   test_extreme_cases.cpp
   test_single_contact.cpp
   test_contact_calibration.cpp
+  test_uncertainty.cpp
 )
-target_link_libraries(millsim_tests PRIVATE millsim_study millsim_observe GTest::gtest_main millsim_warnings)
+target_link_libraries(millsim_tests PRIVATE millsim_study millsim_observe millsim_uncertainty GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
   MILLSIM_BROKEN_PLUGIN_DIR="${MILLSIM_BROKEN_PLUGIN_DIR}"

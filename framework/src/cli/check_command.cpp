@@ -2,6 +2,7 @@
 #include "cli/exit_codes.hpp"
 #include "scene/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
+#include "uncertainty/prediction_design.hpp"
 
 #include <fmt/format.h>
 
@@ -12,6 +13,8 @@ namespace millsim::cli {
 int check_command(const std::string& file, const std::vector<std::string>& overrides) {
   const SceneSpec scene = load_scene(file, overrides);
   const MillModel model = build_mill(scene);
+  const std::vector<UncertainInput> uncertain =
+      file.empty() ? std::vector<UncertainInput>{} : checked_uncertain_inputs(file, overrides);
   std::cout << "# " << scene.source << ": valid. Resolved scene (defaults filled in):\n"
             << scene.resolved << "\n\n";
   if (scene.liner_profile)
@@ -38,6 +41,17 @@ int check_command(const std::string& file, const std::vector<std::string>& overr
     fmt::print(
         "# warning: the time step resolves the shortest contact in fewer than {:.0f} steps\n",
         TimeStepAdvice::steps_per_contact);
+  if (!uncertain.empty()) {
+    fmt::print("# [uncertain]: {} input(s) for millsim predict, each valid at both ends of its "
+               "range:\n", uncertain.size());
+    for (const UncertainInput& u : uncertain) {
+      const auto ends = uncertain_extremes(u);
+      fmt::print("#   {}: {}\n", u.key,
+                 u.kind == DistributionKind::choice
+                     ? fmt::format("one of {} values", ends.size())
+                     : fmt::format("from {} to {}", ends.front(), ends.back()));
+    }
+  }
   return exit_ok;
 }
 

@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 #include "cli/convergence_command.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/predict_command.hpp"
 #include "plugins/plugin_registry.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_reader.hpp"
@@ -84,6 +85,9 @@ int main(int argc, char** argv) {
   ConvergenceOptions convergence;
   auto* convergence_cmd = add_convergence_command(app, convergence);
 
+  PredictOptions predict;
+  auto* predict_cmd = add_predict_command(app, predict);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run_cmd) return run_command(run);
@@ -91,6 +95,7 @@ int main(int argc, char** argv) {
     if (*plugins_cmd) return plugins_command();
     if (*render_cmd) return render_command(render_scene, render_overrides, render_output);
     if (*sweep_cmd) return sweep_command(sweep);
+    if (*predict_cmd) return predict_command(predict);
     if (*calibrate_power_cmd) return calibrate_power_command(calibrate_power);
     if (*convergence_cmd) return convergence_command(convergence);
     if (*formulas_cmd) return formulas_command(formulas_scene, formulas_overrides);

@@ -1,5 +1,6 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/sweep_jobs.hpp"
 #include "cli/sweep_progress.hpp"
 #include "study/axis_series.hpp"
 #include "study/study_cases.hpp"
@@ -10,20 +11,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <thread>
 
 namespace millsim::cli {
 
 namespace {
-
-// Default threads: all cores, shared between the ranks mpirun put on this node.
-int default_jobs() {
-  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
-  const int ranks_here = local ? std::max(1, std::atoi(local)) : 1;
-  return std::max(1, cores / ranks_here);
-}
 
 void print_curves(const StudySpec& study, const std::vector<StudyCase>& cases,
                   const std::vector<CaseOutcome>& outcomes) {
@@ -54,7 +45,7 @@ int sweep_command(const SweepOptions& options) {
   std::unique_ptr<Transport> transport =
       launched_by_mpirun() ? make_mpi_transport() : std::make_unique<LocalTransport>();
   const bool root = transport->rank() == 0;
-  const int jobs = options.jobs > 0 ? options.jobs : default_jobs();
+  const int jobs = options.jobs > 0 ? options.jobs : default_sweep_jobs();
   if (root)
     fmt::print(
         stderr, "millsim: {} cases ({} axes, {}) on {} rank(s) x {} thread(s); output in {}\n",

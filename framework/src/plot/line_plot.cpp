@@ -132,8 +132,9 @@ void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
     cairo_set_line_width(cr, 2.0);
     const double dash[] = {7.0, 5.0};
     cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0);
-    for (size_t k = 0; k < s.x.size(); ++k)
-      (k ? cairo_line_to : cairo_move_to)(cr, px(s.x[k]), py(s.y[k]));
+    if (s.line)
+      for (size_t k = 0; k < s.x.size(); ++k)
+        (k ? cairo_line_to : cairo_move_to)(cr, px(s.x[k]), py(s.y[k]));
     cairo_stroke(cr);
     cairo_set_dash(cr, dash, 0, 0);
     cairo_set_line_width(cr, 1.5);

@@ -17,6 +17,7 @@ struct PlotSeries {
   bool markers = true;       // markers at the points (else only the line)
   bool dashed = false;
   std::array<double, 3> rgb{0.0, 0.0, 0.0};
+  bool line = true; // a line through the points (else markers and error bars only)
 };
 
 struct LinePlot {

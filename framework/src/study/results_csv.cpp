@@ -7,9 +7,6 @@
 
 namespace millsim {
 
-namespace {
-
-// RFC 4180: a field with a comma or a quote is quoted, quotes doubled.
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
@@ -20,8 +17,6 @@ std::string csv_field(const std::string& s) {
   out.push_back('"');
   return out;
 }
-
-} // namespace
 
 std::string results_header(const StudySpec& study) {
   std::string out = "case,id";

@@ -15,4 +15,7 @@ namespace millsim {
 std::string results_header(const StudySpec& study);
 std::string results_row(const StudyCase& c, const CaseOutcome& o);
 
+// A CSV field (RFC 4180): quoted when it holds a comma, a quote or a newline, quotes doubled.
+std::string csv_field(const std::string& s);
+
 } // namespace millsim

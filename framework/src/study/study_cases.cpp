@@ -33,6 +33,11 @@ std::vector<std::pair<std::vector<int>, int>> combinations(const StudySpec& stud
       }
     return out;
   }
+  if (study.mode == StudyMode::paired) {
+    const int samples = axes == 0 ? 0 : static_cast<int>(study.axes.front().values.size());
+    for (int p = 0; p < samples; ++p) out.emplace_back(std::vector<int>(axes, p), -1);
+    return out;
+  }
   std::vector<int> index(axes, 0);
   for (;;) {
     out.emplace_back(index, -1);

@@ -22,7 +22,10 @@
 
 namespace millsim {
 
-enum class StudyMode { grid, one_at_a_time };
+// grid: every combination of the axes' values; one_at_a_time: each axis' values with the
+// others at the base scene's; paired: case p takes value p of every axis (all axes equally
+// long), the form of a sampled design (millsim predict builds it; a study file cannot ask).
+enum class StudyMode { grid, one_at_a_time, paired };
 
 struct StudyAxis {
   std::string key;

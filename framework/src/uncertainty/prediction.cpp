@@ -1,0 +1,217 @@
+#include "uncertainty/prediction.hpp"
+
+#include "formulas/scene_formulas.hpp"
+#include "output/atomic_file.hpp"
+#include "output/summary.hpp"
+#include "plot/line_plot.hpp"
+#include "study/results_csv.hpp"
+#include "study/toml_text.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace millsim {
+namespace {
+
+double quantile(const std::vector<double>& sorted, double q) {
+  const double h = (static_cast<double>(sorted.size()) - 1.0) * q;
+  const auto below = static_cast<size_t>(std::floor(h));
+  const size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (h - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+toml::array band_array(const QuantileBand& b) { return toml::array{b.low, b.high}; }
+
+toml::table distribution_table(const UncertainInput& input) {
+  switch (input.kind) {
+  case DistributionKind::uniform:
+    return toml::table{{"uniform", toml::array{input.first, input.second}}};
+  case DistributionKind::normal:
+    return toml::table{{"normal", toml::array{input.first, input.second}},
+                       {"truncated_to_central", 1.0 - normal_truncation}};
+  case DistributionKind::choice: {
+    toml::array choices;
+    for (const std::string& c : input.choices) choices.push_back(c);
+    return toml::table{{"choice", choices}};
+  }
+  }
+  return {};
+}
+
+void write_histogram(const std::filesystem::path& file, const Prediction& p) {
+  const auto& values = p.power_kw_per_sample;
+  const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
+  const double lo = *lo_it, width = std::max(*hi_it - lo, 1e-9 * std::abs(lo) + 1e-12);
+  const int bins = std::max(4, static_cast<int>(std::ceil(std::sqrt(values.size()))));
+  std::vector<int> counts(bins, 0);
+  for (const double v : values)
+    ++counts[std::min(bins - 1, static_cast<int>((v - lo) / width * bins))];
+  PlotSeries histogram;
+  histogram.name = "samples per bin";
+  histogram.markers = false;
+  histogram.rgb = {0.2, 0.3, 0.7};
+  for (int b = 0; b < bins; ++b) {
+    const double x0 = lo + width * b / bins, x1 = lo + width * (b + 1) / bins;
+    for (const double x : {x0, x1}) {
+      histogram.x.push_back(x);
+      histogram.y.push_back(counts[b]);
+    }
+  }
+  const double top = *std::max_element(counts.begin(), counts.end()) * 1.1;
+  const auto vertical = [&](std::string name, double x, bool dashed, std::array<double, 3> rgb) {
+    PlotSeries line;
+    line.name = std::move(name);
+    line.x = {x, x};
+    line.y = {0.0, top};
+    line.markers = false;
+    line.dashed = dashed;
+    line.rgb = rgb;
+    return line;
+  };
+  LinePlot plot;
+  plot.title = fmt::format("power of {} samples: median and central {:.0f} % band", values.size(),
+                           100 * band_coverage);
+  plot.x_label = "power, full mill [kW]";
+  plot.y_label = "samples";
+  plot.series = {histogram, vertical("median", p.power_kw.median, false, {0.8, 0.1, 0.1}),
+                 vertical("band", p.power_kw.low, true, {0.8, 0.1, 0.1}),
+                 vertical("", p.power_kw.high, true, {0.8, 0.1, 0.1}),
+                 vertical("Bond (median)", p.bond_kw.median, true, {0.1, 0.6, 0.2})};
+  write_plot_png(file, plot);
+}
+
+void write_sensitivity_plot(const std::filesystem::path& file, const Prediction& p) {
+  PlotSeries bars;
+  bars.name = "first-order index +- 1 standard error";
+  bars.rgb = {0.2, 0.3, 0.7};
+  bars.line = false;
+  LinePlot plot;
+  plot.title = "share of the power's variance due to each input alone";
+  plot.x_label = "uncertain input";
+  plot.y_label = "first-order sensitivity index";
+  for (size_t i = 0; i < p.keys.size(); ++i) {
+    bars.x.push_back(static_cast<double>(i + 1));
+    bars.y.push_back(p.sensitivity[i].first_order);
+    bars.error.push_back(p.sensitivity[i].standard_error);
+    plot.x_ticks.emplace_back(static_cast<double>(i + 1), p.keys[i]);
+  }
+  plot.series.push_back(bars);
+  write_plot_png(file, plot);
+}
+
+} // namespace
+
+QuantileBand central_band(std::vector<double> values, double coverage) {
+  if (values.empty()) throw std::invalid_argument("a band of no values");
+  std::sort(values.begin(), values.end());
+  return {quantile(values, 0.5), quantile(values, (1.0 - coverage) / 2),
+          quantile(values, (1.0 + coverage) / 2)};
+}
+
+Prediction summarise_prediction(const PredictionDesign& design, const std::vector<StudyCase>& cases,
+                                const std::vector<CaseOutcome>& outcomes) {
+  Prediction p;
+  p.samples = static_cast<int>(cases.size());
+  std::vector<double> bond, arm, noise;
+  std::vector<std::vector<double>> coordinates;
+  for (size_t c = 0; c < cases.size(); ++c) {
+    if (!outcomes[c].ok) {
+      ++p.failed;
+      continue;
+    }
+    const EmpiricalPower e = empirical_power(cases[c].scene);
+    p.power_kw_per_sample.push_back(outcomes[c].power_kw);
+    noise.push_back(outcomes[c].power_kw_ci95);
+    bond.push_back(e.bond_w / 1000.0);
+    arm.push_back(e.torque_arm_w / 1000.0);
+    coordinates.push_back(design.coordinates[c]);
+  }
+  if (p.power_kw_per_sample.empty())
+    throw std::runtime_error("every sample blew up numerically: no prediction");
+  p.power_kw = central_band(p.power_kw_per_sample);
+  p.bond_kw = central_band(bond);
+  p.torque_arm_kw = central_band(arm);
+  for (const double n : noise) p.mean_run_ci95_kw += n / static_cast<double>(noise.size());
+  for (const UncertainInput& input : design.inputs) p.keys.push_back(input.key);
+  if (p.power_kw_per_sample.size() >= 8)
+    p.sensitivity = first_order_indices(coordinates, p.power_kw_per_sample);
+  else
+    p.sensitivity.assign(p.keys.size(), {std::nan(""), std::nan("")});
+  return p;
+}
+
+void write_prediction(const std::filesystem::path& dir, const PredictionDesign& design,
+                      const std::vector<StudyCase>& cases, const std::vector<CaseOutcome>& outcomes,
+                      const Prediction& p) {
+  toml::table sensitivity, errors, inputs;
+  for (size_t i = 0; i < p.keys.size(); ++i) {
+    if (std::isfinite(p.sensitivity[i].first_order)) {
+      sensitivity.insert(p.keys[i], p.sensitivity[i].first_order);
+      errors.insert(p.keys[i], p.sensitivity[i].standard_error);
+    }
+    inputs.insert(p.keys[i], distribution_table(design.inputs[i]));
+  }
+  const toml::table json{
+      {"median_kw", p.power_kw.median},
+      {"band_kw", band_array(p.power_kw)},
+      {"band_coverage", band_coverage},
+      {"basis", "net"},
+      {"samples", p.samples},
+      {"failed_samples", p.failed},
+      {"run_noise_ci95_kw", p.mean_run_ci95_kw},
+      {"bond_kw", toml::table{{"median", p.bond_kw.median}, {"band", band_array(p.bond_kw)}}},
+      {"torque_arm_kw",
+       toml::table{{"median", p.torque_arm_kw.median}, {"band", band_array(p.torque_arm_kw)}}},
+      {"sensitivity", sensitivity},
+      {"sensitivity_standard_error", errors},
+      {"sensitivity_estimator", "correlation ratio over sqrt(N) equal-count classes, bias-corrected; "
+                                "standard error from 200 bootstrap resamples"},
+      {"design", toml::table{{"kind", "latin_hypercube"}, {"seed", design.study.axes.back().values.front()}}},
+      {"inputs", inputs}};
+  write_file_atomically(dir / "prediction.json", summary_json(json));
+
+  std::string csv = "sample";
+  for (const std::string& key : p.keys) csv.append(",").append(csv_field(key));
+  for (const std::string& key : p.keys)
+    csv.append(",").append(csv_field(fmt::format("{} (design coordinate)", key)));
+  csv += ",run.seed,status,power_kw,power_kw_ci95,bond_kw,torque_arm_kw\n";
+  for (size_t c = 0; c < cases.size(); ++c) {
+    csv += std::to_string(cases[c].number);
+    for (size_t i = 0; i < p.keys.size(); ++i)
+      csv.append(",").append(csv_field(cases[c].axis_values[i]));
+    for (size_t i = 0; i < p.keys.size(); ++i)
+      csv.append(",").append(exact_number_text(design.coordinates[c][i]));
+    const EmpiricalPower e = empirical_power(cases[c].scene);
+    const auto number = [&](double x) { return outcomes[c].ok ? exact_number_text(x) : std::string(); };
+    csv += fmt::format(",{},{},{},{},{},{}\n", cases[c].seed, outcomes[c].ok ? "ok" : "unstable",
+                       number(outcomes[c].power_kw), number(outcomes[c].power_kw_ci95),
+                       exact_number_text(e.bond_w / 1000.0), exact_number_text(e.torque_arm_w / 1000.0));
+  }
+  write_file_atomically(dir / "samples.csv", csv);
+  write_histogram(dir / "prediction.png", p);
+  write_sensitivity_plot(dir / "sensitivity.png", p);
+}
+
+std::string prediction_text(const Prediction& p) {
+  std::string out = fmt::format(
+      "  power (DEM, net)  median {:.4f} kW, {:.0f} % band [{:.4f}, {:.4f}] kW over {} samples{}\n",
+      p.power_kw.median, 100 * band_coverage, p.power_kw.low, p.power_kw.high,
+      p.power_kw_per_sample.size(),
+      p.failed ? fmt::format(" ({} blew up, left out)", p.failed) : std::string());
+  out += fmt::format("  run noise          mean 95 % half-width of one sample's run {:.4f} kW\n",
+                     p.mean_run_ci95_kw);
+  out += fmt::format("  Bond               median {:.4f} kW, band [{:.4f}, {:.4f}] kW\n",
+                     p.bond_kw.median, p.bond_kw.low, p.bond_kw.high);
+  out += fmt::format("  torque arm         median {:.4f} kW, band [{:.4f}, {:.4f}] kW\n",
+                     p.torque_arm_kw.median, p.torque_arm_kw.low, p.torque_arm_kw.high);
+  out += "  first-order sensitivity (share of the variance due to each input alone):\n";
+  for (size_t i = 0; i < p.keys.size(); ++i)
+    out += fmt::format("    {:<28} {:.2f} +- {:.2f}\n", p.keys[i], p.sensitivity[i].first_order,
+                       p.sensitivity[i].standard_error);
+  return out;
+}
+
+} // namespace millsim

@@ -1,0 +1,85 @@
+#include "uncertainty/prediction_design.hpp"
+
+#include "scene/scene_reader.hpp"
+#include "uncertainty/latin_hypercube.hpp"
+
+#include <fmt/format.h>
+
+namespace millsim {
+
+std::vector<UncertainInput> checked_uncertain_inputs(const std::filesystem::path& scene_file,
+                                                     const std::vector<std::string>& overrides) {
+  const std::string source = scene_file.string();
+  toml::table nominal = parse_scene_file(scene_file);
+  const std::vector<UncertainInput> inputs = read_uncertain_inputs(nominal, source);
+  nominal.erase(uncertain_table);
+  for (const std::string& o : overrides) apply_override(nominal, o);
+  const auto base_dir = std::filesystem::absolute(scene_file).parent_path();
+  if (inputs.empty()) return inputs;
+  resolve_scene(nominal, source, base_dir); // a fault of the scene itself is not an input's
+  for (const UncertainInput& input : inputs)
+    for (const std::string& value : uncertain_extremes(input)) {
+      toml::table doc = nominal;
+      try {
+        apply_override(doc, input.key + "=" + value);
+        resolve_scene(doc, source, base_dir);
+      } catch (const SceneError& e) {
+        throw SceneError(input.place, std::string(uncertain_table) + "." + input.key,
+                         fmt::format("the distribution reaches {}, which the scene refuses: {}",
+                                     value, e.what()));
+      }
+    }
+  return inputs;
+}
+
+PredictionDesign prediction_design(const std::filesystem::path& scene_file,
+                                   const std::vector<std::string>& overrides, int samples,
+                                   uint64_t seed) {
+  namespace fs = std::filesystem;
+  PredictionDesign design;
+  StudySpec& study = design.study;
+  study.source = scene_file.string();
+  study.base_source = scene_file.string();
+  study.base_dir = fs::absolute(scene_file).parent_path();
+  design.inputs = checked_uncertain_inputs(scene_file, overrides);
+  if (design.inputs.empty())
+    throw SceneError({study.source, 0, 0}, uncertain_table,
+                     "the scene has no [uncertain] table: nothing to predict (see docs/prediction.md)");
+  study.base = parse_scene_file(scene_file);
+  study.base.erase(uncertain_table);
+  for (const std::string& o : overrides) {
+    study.overrides.push_back(o);
+    study.override_places.push_back({"--set " + o.substr(0, o.find('=')), 0, 0});
+  }
+
+  study.mode = StudyMode::paired;
+  design.coordinates = latin_hypercube(samples, static_cast<int>(design.inputs.size()), seed);
+  for (size_t i = 0; i < design.inputs.size(); ++i) {
+    StudyAxis axis;
+    axis.key = design.inputs[i].key;
+    axis.place = design.inputs[i].place;
+    for (int p = 0; p < samples; ++p) {
+      axis.values.push_back(value_text_at(design.inputs[i], design.coordinates[p][i]));
+      if (design.inputs[i].kind == DistributionKind::choice)
+        axis.numbers.emplace_back();
+      else
+        axis.numbers.emplace_back(std::stod(axis.values.back()));
+      axis.labels.push_back(axis.values.back());
+      axis.places.push_back(axis.place);
+    }
+    study.axes.push_back(std::move(axis));
+  }
+  StudyAxis seeds;
+  seeds.key = "run.seed";
+  seeds.place = {study.source, 0, 0};
+  for (int p = 0; p < samples; ++p) {
+    seeds.values.push_back(std::to_string(seed + static_cast<uint64_t>(p)));
+    seeds.numbers.emplace_back(static_cast<double>(seed + static_cast<uint64_t>(p)));
+    seeds.labels.push_back(seeds.values.back());
+    seeds.places.push_back(seeds.place);
+  }
+  study.axes.push_back(std::move(seeds));
+  return design;
+}
+
+} // namespace millsim
