@@ -35,7 +35,9 @@ add_executable(millsim_tests
   test_contact_calibration.cpp
   test_uncertainty.cpp
 )
-target_link_libraries(millsim_tests PRIVATE millsim_study millsim_observe millsim_uncertainty GTest::gtest_main millsim_warnings)
+target_link_libraries(millsim_tests PRIVATE millsim_uncertainty millsim_study millsim_run millsim_output millsim_observe
+                      millsim_formulas millsim_setup millsim_calibrate millsim_scene millsim_core
+                      millsim_plugins millsim_stats fmt::fmt GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
   MILLSIM_BROKEN_PLUGIN_DIR="${MILLSIM_BROKEN_PLUGIN_DIR}"
@@ -64,3 +66,9 @@ add_test(NAME observers.vtk_files_open_in_vtk
          COMMAND ${MILLSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_output.py $<TARGET_FILE:millsim>
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/small_mill.toml ${CMAKE_CURRENT_BINARY_DIR}/vtk_check)
 set_tests_properties(observers.vtk_files_open_in_vtk PROPERTIES TIMEOUT 300)
+
+# The rooms of docs/architecture.md against the targets' links and the sources' #include lines.
+add_test(NAME architecture.rooms
+         COMMAND ${MILLSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.py
+                 ${PROJECT_SOURCE_DIR}/docs/architecture.md ${PROJECT_SOURCE_DIR}/framework/src
+                 ${PROJECT_BINARY_DIR}/room_links.txt)

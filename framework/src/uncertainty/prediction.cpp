@@ -1,9 +1,9 @@
 #include "uncertainty/prediction.hpp"
 
 #include "formulas/scene_formulas.hpp"
-#include "output/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "output/summary.hpp"
-#include "plot/line_plot.hpp"
+#include "draw/line_plot.hpp"
 #include "study/results_csv.hpp"
 #include "study/toml_text.hpp"
 
