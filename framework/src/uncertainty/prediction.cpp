@@ -53,33 +53,37 @@ void write_histogram(const std::filesystem::path& file, const Prediction& p) {
   histogram.name = "samples per bin";
   histogram.markers = false;
   histogram.rgb = {0.2, 0.3, 0.7};
-  for (int b = 0; b < bins; ++b) {
-    const double x0 = lo + width * b / bins, x1 = lo + width * (b + 1) / bins;
-    for (const double x : {x0, x1}) {
-      histogram.x.push_back(x);
+  histogram.x.push_back(lo);
+  histogram.y.push_back(0.0);
+  for (int b = 0; b < bins; ++b)
+    for (const int edge : {b, b + 1}) {
+      histogram.x.push_back(lo + width * edge / bins);
       histogram.y.push_back(counts[b]);
     }
-  }
-  const double top = *std::max_element(counts.begin(), counts.end()) * 1.1;
-  const auto vertical = [&](std::string name, double x, bool dashed, std::array<double, 3> rgb) {
+  histogram.x.push_back(lo + width);
+  histogram.y.push_back(0.0);
+  // Headroom above the tallest bin for the legend.
+  const double top = *std::max_element(counts.begin(), counts.end()) * 1.4;
+  const auto band_lines = [&](std::string name, std::vector<double> x, std::vector<double> y,
+                              bool dashed) {
     PlotSeries line;
     line.name = std::move(name);
-    line.x = {x, x};
-    line.y = {0.0, top};
+    line.x = std::move(x);
+    line.y = std::move(y);
     line.markers = false;
     line.dashed = dashed;
-    line.rgb = rgb;
+    line.rgb = {0.8, 0.1, 0.1};
     return line;
   };
+  const double low = p.power_kw.low, high = p.power_kw.high, median = p.power_kw.median;
   LinePlot plot;
   plot.title = fmt::format("power of {} samples: median and central {:.0f} % band", values.size(),
                            100 * band_coverage);
   plot.x_label = "power, full mill [kW]";
   plot.y_label = "samples";
-  plot.series = {histogram, vertical("median", p.power_kw.median, false, {0.8, 0.1, 0.1}),
-                 vertical("band", p.power_kw.low, true, {0.8, 0.1, 0.1}),
-                 vertical("", p.power_kw.high, true, {0.8, 0.1, 0.1}),
-                 vertical("Bond (median)", p.bond_kw.median, true, {0.1, 0.6, 0.2})};
+  plot.series = {histogram, band_lines("median", {median, median}, {0.0, top}, false),
+                 band_lines(fmt::format("{:.0f} % band", 100 * band_coverage),
+                            {low, low, high, high}, {0.0, top, top, 0.0}, true)};
   write_plot_png(file, plot);
 }
 
