@@ -44,10 +44,25 @@ TEST(CentralBand, OrderStatisticsOfAKnownSample) {
   for (int k = 101; k >= 1; --k) values.push_back(k); // 1 ... 101, unsorted
   const QuantileBand b = central_band(values, 0.9);
   EXPECT_DOUBLE_EQ(b.median, 51.0);
-  EXPECT_DOUBLE_EQ(b.low, 6.0);   // (101 - 1) x 0.05 = 5: the sixth value
-  EXPECT_DOUBLE_EQ(b.high, 96.0); // (101 - 1) x 0.95 = 95
-  const QuantileBand c = central_band({0.0, 1.0}, 0.5);
-  EXPECT_DOUBLE_EQ(c.low, 0.25); // interpolated between the two order statistics
+  EXPECT_DOUBLE_EQ(b.low, 5.1);   // rank 0.05 x (101 + 1) = 5.1
+  EXPECT_DOUBLE_EQ(b.high, 96.9); // rank 0.95 x 102 = 96.9
+  const QuantileBand c = central_band({0.0, 1.0, 2.0, 3.0}, 0.5);
+  EXPECT_DOUBLE_EQ(c.low, 0.25); // rank 1.25: between the first two order statistics
+  EXPECT_DOUBLE_EQ(central_band({0.0, 1.0}, 0.9).low, 0.0); // rank 0.15, held at the smallest
+}
+
+// The band is a prediction interval: a new draw from the same distribution falls inside it
+// with the stated probability, averaged over the samples (Monte Carlo over 20 000 sets).
+TEST(CentralBand, CoversANewDrawWithTheStatedProbability) {
+  for (const int n : {19, 39, 99}) { // (n + 1) x 0.05 is a whole rank: exactly 90 %
+    const auto design = latin_hypercube(20000, n + 1, 17); // independent uniforms per set
+    int covered = 0;
+    for (const auto& set : design) {
+      const QuantileBand b = central_band(std::vector<double>(set.begin(), set.end() - 1), 0.9);
+      covered += set.back() >= b.low && set.back() <= b.high;
+    }
+    EXPECT_NEAR(covered / 20000.0, 0.9, 0.01) << n << " samples";
+  }
 }
 
 // Ishigami & Homma (1990): Y = sin x1 + a sin^2 x2 + b x3^4 sin x1 on [-pi, pi]^3, whose

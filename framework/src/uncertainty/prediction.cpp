@@ -16,11 +16,17 @@
 namespace millsim {
 namespace {
 
+// The sample quantile at Weibull's plotting position: rank q (N + 1), interpolated between
+// order statistics and held at the extremes (Hyndman & Fan's type 6). Of N samples and one
+// more from the same distribution, the new one falls below the k-th smallest with probability
+// k / (N + 1), so [quantile(a), quantile(1 - a)] covers a new draw with probability 1 - 2a
+// (less where the ranks are clamped: N < 1 / a - 1).
 double quantile(const std::vector<double>& sorted, double q) {
-  const double h = (static_cast<double>(sorted.size()) - 1.0) * q;
-  const auto below = static_cast<size_t>(std::floor(h));
+  const double n = static_cast<double>(sorted.size());
+  const double rank = std::clamp(q * (n + 1.0), 1.0, n); // 1-based
+  const auto below = static_cast<size_t>(std::floor(rank)) - 1;
   const size_t above = std::min(below + 1, sorted.size() - 1);
-  return sorted[below] + (h - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+  return sorted[below] + (rank - std::floor(rank)) * (sorted[above] - sorted[below]);
 }
 
 toml::array band_array(const QuantileBand& b) { return toml::array{b.low, b.high}; }

@@ -25,8 +25,10 @@ struct QuantileBand {
 
 inline constexpr double band_coverage = 0.90;
 
-// Sample quantiles (linear interpolation between order statistics, Hyndman & Fan's type 7)
-// at 0.5 and (1 -+ coverage) / 2.
+// Sample quantiles at 0.5 and (1 -+ coverage) / 2, at Weibull's plotting positions (Hyndman &
+// Fan's type 6), so that the band is a prediction interval: one more sample from the same
+// distribution lies inside with probability `coverage` (with the common type 7 it would be
+// about 0.85 at 32 samples, 0.79 at 16).
 QuantileBand central_band(std::vector<double> values, double coverage = band_coverage);
 
 struct Prediction {
