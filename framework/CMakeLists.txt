@@ -143,6 +143,16 @@ if(MILLSIM_WITH_MPI)
   target_link_libraries(millsim_study PRIVATE MPI::MPI_CXX)
 endif()
 
+# Predictions with an uncertainty band: sampled designs of a scene's [uncertain] inputs run
+# as studies, quantile bands and sensitivity indices.
+millsim_room(uncertainty
+  SOURCES src/uncertainty/latin_hypercube.cpp src/uncertainty/sensitivity.cpp
+          src/uncertainty/uncertain_inputs.cpp src/uncertainty/prediction_design.cpp
+          src/uncertainty/prediction.cpp
+  ROOMS study draw
+  PUBLIC tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt Boost::headers)
+
 # The command-line program.
 add_executable(millsim
   src/cli/main.cpp
@@ -154,6 +164,8 @@ add_executable(millsim
   src/cli/render_command.cpp
   src/cli/sweep_progress.cpp
   src/cli/sweep_command.cpp
+  src/cli/sweep_jobs.cpp
+  src/cli/predict_command.cpp
   src/cli/formulas_command.cpp
   src/cli/time_step_warning.cpp
   src/cli/calibrate_power_command.cpp
@@ -164,7 +176,7 @@ set(view ${CMAKE_CURRENT_BINARY_DIR}/rooms/cli)
 file(MAKE_DIRECTORY ${view})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/cli ${view}/cli SYMBOLIC)
 target_include_directories(millsim PRIVATE ${view})
-target_link_libraries(millsim PRIVATE millsim_study millsim_run millsim_output millsim_observe
+target_link_libraries(millsim PRIVATE millsim_uncertainty millsim_study millsim_run millsim_output millsim_observe
                       millsim_draw millsim_formulas millsim_setup millsim_calibrate millsim_scene
                       millsim_core millsim_plugins millsim_io CLI11::CLI11 fmt::fmt
                       millsim_warnings)

@@ -33,8 +33,9 @@ add_executable(millsim_tests
   test_extreme_cases.cpp
   test_single_contact.cpp
   test_contact_calibration.cpp
+  test_uncertainty.cpp
 )
-target_link_libraries(millsim_tests PRIVATE millsim_study millsim_run millsim_output millsim_observe
+target_link_libraries(millsim_tests PRIVATE millsim_uncertainty millsim_study millsim_run millsim_output millsim_observe
                       millsim_formulas millsim_setup millsim_calibrate millsim_scene millsim_core
                       millsim_plugins millsim_stats fmt::fmt GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
