@@ -148,7 +148,8 @@ endif()
 millsim_room(uncertainty
   SOURCES src/uncertainty/latin_hypercube.cpp src/uncertainty/sensitivity.cpp
           src/uncertainty/uncertain_inputs.cpp src/uncertainty/prediction_design.cpp
-          src/uncertainty/prediction.cpp
+          src/uncertainty/prediction.cpp src/uncertainty/measured_power.cpp
+          src/uncertainty/validation_report.cpp
   ROOMS study draw
   PUBLIC tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt Boost::headers)
@@ -166,6 +167,7 @@ add_executable(millsim
   src/cli/sweep_command.cpp
   src/cli/sweep_jobs.cpp
   src/cli/predict_command.cpp
+  src/cli/validate_command.cpp
   src/cli/formulas_command.cpp
   src/cli/time_step_warning.cpp
   src/cli/calibrate_power_command.cpp

@@ -238,5 +238,51 @@ TEST(PredictCli, ASceneWithoutUncertainInputsIsRefused) {
   EXPECT_NE(r.output.find("no [uncertain] table"), std::string::npos) << r.output;
 }
 
+TEST(ValidateCli, EveryScenePredictedAndComparedOnlyWithANetMeasurement) {
+  const auto dir = test::fresh_test_dir("validate");
+  std::filesystem::create_directories(dir / "mills");
+  const std::string mill = test::read_text(small_mill);
+  std::ofstream(dir / "mills" / "a_net.toml")
+      << mill << "\n[uncertain]\n\"contact.friction\" = { uniform = [0.3, 0.6] }\n"
+      << "[validation]\nmeasured_kw = 1000.0\nbasis = \"net\"\n"; // far outside any band
+  std::ofstream(dir / "mills" / "b_gross.toml")
+      << mill << "\n[validation]\nmeasured_kw = 0.05\nbasis = \"gross\"\n";
+  const auto v = test::run_millsim("validate " + (dir / "mills").string() +
+                                   " --samples 8 --jobs 2 --output " + (dir / "out").string());
+  ASSERT_EQ(v.code, 0) << v.output;
+  std::ifstream csv(dir / "out" / "validation.csv");
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(csv, line);) {
+    rows.emplace_back();
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) rows.back().push_back(f);
+  }
+  ASSERT_EQ(rows.size(), 3u);
+  const auto& header = rows[0];
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  for (const char* name : {"scene", "mill_diameter_m", "median_kw", "band_low_kw", "band_high_kw",
+                           "bond_kw", "torque_arm_kw", "wall_s", "measured_in_band"})
+    ASSERT_LT(column(name), header.size()) << name;
+  EXPECT_EQ(rows[1][column("scene")], "a_net");
+  EXPECT_EQ(rows[1][column("measured_in_band")], "no");
+  EXPECT_NEAR(std::stod(rows[1][column("error_kw")]),
+              std::stod(rows[1][column("median_kw")]) - 1000.0, 1e-9);
+  EXPECT_EQ(rows[2][column("measured_in_band")], "gross: not compared");
+  EXPECT_EQ(rows[2].size(), header.size());
+  EXPECT_EQ(rows[2][column("error_kw")], "");
+  EXPECT_DOUBLE_EQ(std::stod(rows[1][column("mill_diameter_m")]), 0.254);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "parity.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "b_gross" / "prediction.json"));
+}
+
+TEST(ValidateCli, AMeasurementWithoutItsBasisIsRefusedByCheck) {
+  const auto dir = uncertain_scene("validate_basis", "[validation]\nmeasured_kw = 1.2\n");
+  const auto r = test::run_millsim("check " + (dir / "scene.toml").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("validation.basis"), std::string::npos) << r.output;
+}
+
 } // namespace
 } // namespace millsim

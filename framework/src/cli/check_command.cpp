@@ -2,6 +2,7 @@
 #include "cli/exit_codes.hpp"
 #include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
+#include "uncertainty/measured_power.hpp"
 #include "uncertainty/prediction_design.hpp"
 
 #include <fmt/format.h>
@@ -15,6 +16,8 @@ int check_command(const std::string& file, const std::vector<std::string>& overr
   const MillModel model = build_mill(scene);
   const std::vector<UncertainInput> uncertain =
       file.empty() ? std::vector<UncertainInput>{} : checked_uncertain_inputs(file, overrides);
+  const std::optional<MeasuredPower> measured =
+      file.empty() ? std::nullopt : read_measured_power(parse_scene_file(file), file);
   std::cout << "# " << scene.source << ": valid. Resolved scene (defaults filled in):\n"
             << scene.resolved << "\n\n";
   if (scene.liner_profile)
@@ -41,6 +44,9 @@ int check_command(const std::string& file, const std::vector<std::string>& overr
     fmt::print(
         "# warning: the time step resolves the shortest contact in fewer than {:.0f} steps\n",
         TimeStepAdvice::steps_per_contact);
+  if (measured)
+    fmt::print("# [validation]: measured {} kW +- {} kW ({}) for millsim validate\n", measured->kw,
+               measured->uncertainty_kw, measured->basis);
   if (!uncertain.empty()) {
     fmt::print("# [uncertain]: {} input(s) for millsim predict, each valid at both ends of its "
                "range:\n", uncertain.size());

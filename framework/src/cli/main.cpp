@@ -5,6 +5,7 @@
 #include "cli/convergence_command.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/predict_command.hpp"
+#include "cli/validate_command.hpp"
 #include "plugins/plugin_registry.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_reader.hpp"
@@ -87,6 +88,8 @@ int main(int argc, char** argv) {
 
   PredictOptions predict;
   auto* predict_cmd = add_predict_command(app, predict);
+  ValidateOptions validate;
+  auto* validate_cmd = add_validate_command(app, validate);
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -96,6 +99,7 @@ int main(int argc, char** argv) {
     if (*render_cmd) return render_command(render_scene, render_overrides, render_output);
     if (*sweep_cmd) return sweep_command(sweep);
     if (*predict_cmd) return predict_command(predict);
+    if (*validate_cmd) return validate_command(validate);
     if (*calibrate_power_cmd) return calibrate_power_command(calibrate_power);
     if (*convergence_cmd) return convergence_command(convergence);
     if (*formulas_cmd) return formulas_command(formulas_scene, formulas_overrides);

@@ -35,6 +35,9 @@ int predict_command(const PredictOptions& options) {
   // The design and every sample's scene are validated before anything runs.
   const PredictionDesign design =
       prediction_design(options.scene, options.overrides, options.samples, options.seed);
+  if (design.inputs.empty())
+    throw SceneError({options.scene, 0, 0}, uncertain_table,
+                     "the scene has no [uncertain] table: nothing to predict (see docs/prediction.md)");
   const std::vector<StudyCase> cases = expand_study(design.study);
 
   std::unique_ptr<Transport> transport =

@@ -16,10 +16,11 @@ namespace millsim {
 namespace {
 
 constexpr double standard_gravity = 9.81; // [m/s^2]
-// [uncertain] is read by millsim predict (uncertainty/uncertain_inputs.hpp): every other
-// command runs the nominal scene.
-const std::vector<std::string> known_tables = {"mill",    "liner",  "charge",   "contact", "run",
-                                               "plugins", "output", "uncertain"};
+// [uncertain] and [validation] are read by millsim predict and validate (the uncertainty
+// room): every other command runs the nominal scene.
+const std::vector<std::string> known_tables = {"mill",   "liner",     "charge",    "contact",
+                                               "run",    "plugins",   "output",    "uncertain",
+                                               "validation"};
 
 const toml::table* sub_table(const toml::table& scene, std::string_view name,
                              const std::string& source) {

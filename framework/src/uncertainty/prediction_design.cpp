@@ -42,9 +42,6 @@ PredictionDesign prediction_design(const std::filesystem::path& scene_file,
   study.base_source = scene_file.string();
   study.base_dir = fs::absolute(scene_file).parent_path();
   design.inputs = checked_uncertain_inputs(scene_file, overrides);
-  if (design.inputs.empty())
-    throw SceneError({study.source, 0, 0}, uncertain_table,
-                     "the scene has no [uncertain] table: nothing to predict (see docs/prediction.md)");
   study.base = parse_scene_file(scene_file);
   study.base.erase(uncertain_table);
   for (const std::string& o : overrides) {

@@ -20,8 +20,9 @@ struct PredictionDesign {
   StudySpec study;                               // paired; axes: the inputs, then run.seed
 };
 
-// Throws SceneError: for a scene without an [uncertain] table, a malformed distribution, or an
-// input whose distribution reaches a value the scene refuses (see check_uncertain_inputs).
+// Throws SceneError for a malformed distribution or an input whose distribution reaches a
+// value the scene refuses (see checked_uncertain_inputs). A scene without uncertain inputs
+// gives a design of run seeds alone: a band of the run noise.
 PredictionDesign prediction_design(const std::filesystem::path& scene_file,
                                    const std::vector<std::string>& overrides, int samples,
                                    uint64_t seed);
