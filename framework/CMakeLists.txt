@@ -149,10 +149,11 @@ millsim_room(uncertainty
   SOURCES src/uncertainty/latin_hypercube.cpp src/uncertainty/sensitivity.cpp
           src/uncertainty/uncertain_inputs.cpp src/uncertainty/prediction_design.cpp
           src/uncertainty/prediction.cpp src/uncertainty/measured_power.cpp
-          src/uncertainty/validation_report.cpp
+          src/uncertainty/validation_report.cpp src/uncertainty/joint_fit.cpp
+          src/uncertainty/joint_fit_report.cpp src/uncertainty/measured_mills.cpp
   ROOMS study draw
   PUBLIC tomlplusplus::tomlplusplus
-  PRIVATE fmt::fmt Boost::headers)
+  PRIVATE fmt::fmt Boost::headers Eigen3::Eigen)
 
 # The command-line program.
 add_executable(millsim
@@ -168,6 +169,7 @@ add_executable(millsim
   src/cli/sweep_jobs.cpp
   src/cli/predict_command.cpp
   src/cli/validate_command.cpp
+  src/cli/calibrate_mills_command.cpp
   src/cli/formulas_command.cpp
   src/cli/time_step_warning.cpp
   src/cli/calibrate_power_command.cpp

@@ -34,6 +34,7 @@ add_executable(millsim_tests
   test_single_contact.cpp
   test_contact_calibration.cpp
   test_uncertainty.cpp
+  test_joint_fit.cpp
 )
 target_link_libraries(millsim_tests PRIVATE millsim_uncertainty millsim_study millsim_run millsim_output millsim_observe
                       millsim_formulas millsim_setup millsim_calibrate millsim_scene millsim_core

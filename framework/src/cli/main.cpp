@@ -1,5 +1,6 @@
 // millsim: power draw of tumbling ball mills by 2D DEM (Datta, Mishra & Rajamani 1999).
 #include "cli/calibrate_contact_command.hpp"
+#include "cli/calibrate_mills_command.hpp"
 #include "cli/calibrate_power_command.hpp"
 #include "cli/commands.hpp"
 #include "cli/convergence_command.hpp"
@@ -82,6 +83,8 @@ int main(int argc, char** argv) {
   auto* calibrate_contact_cmd = add_calibrate_contact(*calibrate_cmd, calibrate_contact);
   CalibratePowerOptions calibrate_power;
   auto* calibrate_power_cmd = add_calibrate_power_command(*calibrate_cmd, calibrate_power);
+  CalibrateMillsOptions calibrate_mills;
+  auto* calibrate_mills_cmd = add_calibrate_mills_command(*calibrate_cmd, calibrate_mills);
 
   ConvergenceOptions convergence;
   auto* convergence_cmd = add_convergence_command(app, convergence);
@@ -101,6 +104,7 @@ int main(int argc, char** argv) {
     if (*predict_cmd) return predict_command(predict);
     if (*validate_cmd) return validate_command(validate);
     if (*calibrate_power_cmd) return calibrate_power_command(calibrate_power);
+    if (*calibrate_mills_cmd) return calibrate_mills_command(calibrate_mills);
     if (*convergence_cmd) return convergence_command(convergence);
     if (*formulas_cmd) return formulas_command(formulas_scene, formulas_overrides);
     if (*calibrate_contact_cmd) return calibrate_contact_command(calibrate_contact);

@@ -32,24 +32,29 @@ std::vector<UncertainInput> checked_uncertain_inputs(const std::filesystem::path
   return inputs;
 }
 
-PredictionDesign prediction_design(const std::filesystem::path& scene_file,
-                                   const std::vector<std::string>& overrides, int samples,
-                                   uint64_t seed) {
-  namespace fs = std::filesystem;
-  PredictionDesign design;
-  StudySpec& study = design.study;
+StudySpec paired_study(const std::filesystem::path& scene_file,
+                       const std::vector<std::string>& overrides) {
+  StudySpec study;
   study.source = scene_file.string();
   study.base_source = scene_file.string();
-  study.base_dir = fs::absolute(scene_file).parent_path();
-  design.inputs = checked_uncertain_inputs(scene_file, overrides);
+  study.base_dir = std::filesystem::absolute(scene_file).parent_path();
   study.base = parse_scene_file(scene_file);
   study.base.erase(uncertain_table);
   for (const std::string& o : overrides) {
     study.overrides.push_back(o);
     study.override_places.push_back({"--set " + o.substr(0, o.find('=')), 0, 0});
   }
-
   study.mode = StudyMode::paired;
+  return study;
+}
+
+PredictionDesign prediction_design(const std::filesystem::path& scene_file,
+                                   const std::vector<std::string>& overrides, int samples,
+                                   uint64_t seed) {
+  PredictionDesign design;
+  design.inputs = checked_uncertain_inputs(scene_file, overrides);
+  design.study = paired_study(scene_file, overrides);
+  StudySpec& study = design.study;
   design.coordinates = latin_hypercube(samples, static_cast<int>(design.inputs.size()), seed);
   for (size_t i = 0; i < design.inputs.size(); ++i) {
     StudyAxis axis;

@@ -27,6 +27,11 @@ PredictionDesign prediction_design(const std::filesystem::path& scene_file,
                                    const std::vector<std::string>& overrides, int samples,
                                    uint64_t seed);
 
+// A paired study of the scene file with `overrides`, without axes yet: each axis added gives
+// every case its value in turn (all axes as long as the number of cases).
+StudySpec paired_study(const std::filesystem::path& scene_file,
+                       const std::vector<std::string>& overrides);
+
 // The scene file's [uncertain] inputs (none: empty), each checked by resolving the scene
 // (overrides applied) with the input at each end of its distribution; a refusal is reported
 // at the input's entry in the table.
