@@ -1,9 +1,12 @@
 // millsim: power draw of tumbling ball mills by 2D DEM (Datta, Mishra & Rajamani 1999).
 #include "cli/calibrate_contact_command.hpp"
+#include "cli/calibrate_mills_command.hpp"
 #include "cli/calibrate_power_command.hpp"
 #include "cli/commands.hpp"
 #include "cli/convergence_command.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/predict_command.hpp"
+#include "cli/validate_command.hpp"
 #include "plugins/plugin_registry.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_reader.hpp"
@@ -80,9 +83,16 @@ int main(int argc, char** argv) {
   auto* calibrate_contact_cmd = add_calibrate_contact(*calibrate_cmd, calibrate_contact);
   CalibratePowerOptions calibrate_power;
   auto* calibrate_power_cmd = add_calibrate_power_command(*calibrate_cmd, calibrate_power);
+  CalibrateMillsOptions calibrate_mills;
+  auto* calibrate_mills_cmd = add_calibrate_mills_command(*calibrate_cmd, calibrate_mills);
 
   ConvergenceOptions convergence;
   auto* convergence_cmd = add_convergence_command(app, convergence);
+
+  PredictOptions predict;
+  auto* predict_cmd = add_predict_command(app, predict);
+  ValidateOptions validate;
+  auto* validate_cmd = add_validate_command(app, validate);
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -91,7 +101,10 @@ int main(int argc, char** argv) {
     if (*plugins_cmd) return plugins_command();
     if (*render_cmd) return render_command(render_scene, render_overrides, render_output);
     if (*sweep_cmd) return sweep_command(sweep);
+    if (*predict_cmd) return predict_command(predict);
+    if (*validate_cmd) return validate_command(validate);
     if (*calibrate_power_cmd) return calibrate_power_command(calibrate_power);
+    if (*calibrate_mills_cmd) return calibrate_mills_command(calibrate_mills);
     if (*convergence_cmd) return convergence_command(convergence);
     if (*formulas_cmd) return formulas_command(formulas_scene, formulas_overrides);
     if (*calibrate_contact_cmd) return calibrate_contact_command(calibrate_contact);

@@ -16,8 +16,11 @@ namespace millsim {
 
 namespace {
 
-const std::vector<std::string> known_tables = {"mill", "liner",   "charge", "contact",
-                                               "run",  "plugins", "output"};
+// [uncertain] and [validation] are read by millsim predict and validate (the uncertainty
+// room): every other command runs the nominal scene.
+const std::vector<std::string> known_tables = {"mill",   "liner",     "charge",    "contact",
+                                               "run",    "plugins",   "output",    "uncertain",
+                                               "validation"};
 
 const toml::table* sub_table(const toml::table& scene, std::string_view name,
                              const std::string& source) {
