@@ -57,6 +57,8 @@ add_library(millsim_core STATIC
   src/calibrate/scene_restitution.cpp
   src/calibrate/stiffness_calibration.cpp
   src/calibrate/contact_convergence.cpp
+  src/conformance/law_conformance.cpp
+  src/conformance/geometry_conformance.cpp
   $<$<BOOL:${MILLSIM_WITH_SUNDIALS}>:src/calibrate/cvode_impact.cpp>
 )
 target_include_directories(millsim_core PUBLIC src)
@@ -135,9 +137,10 @@ add_executable(millsim
   src/cli/calibrate_power_command.cpp
   src/cli/convergence_command.cpp
   src/cli/calibrate_contact_command.cpp
+  src/cli/plugin_test_command.cpp
 )
 target_link_libraries(millsim PRIVATE millsim_core millsim_render millsim_observe millsim_study CLI11::CLI11
                       millsim_warnings)
-add_dependencies(millsim linear_spring_dashpot hertz_mindlin rectangular_lifters
+add_dependencies(millsim linear_spring_dashpot hertz_mindlin walton_braun rectangular_lifters
                  trapezoidal_lifters triangular_lifters semicircular_lifters)
 install(TARGETS millsim RUNTIME DESTINATION bin)

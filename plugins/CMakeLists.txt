@@ -1,2 +1,3 @@
 millsim_add_plugin(linear_spring_dashpot linear_spring_dashpot/linear_spring_dashpot.cpp)
 millsim_add_plugin(hertz_mindlin hertz_mindlin/hertz_mindlin.cpp)
+millsim_add_plugin(walton_braun walton_braun/walton_braun.cpp)

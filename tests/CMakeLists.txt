@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(broken_plugins)
+add_subdirectory(law_plugins)
 
 # Physics and geometry of the engine, the built-in contact law and liner geometry; scene
 # reading; the mill as a whole; the command line. Plugins are loaded from the directory the
@@ -33,15 +34,18 @@ add_executable(millsim_tests
   test_extreme_cases.cpp
   test_single_contact.cpp
   test_contact_calibration.cpp
+  test_history_reference.cpp
 )
 target_link_libraries(millsim_tests PRIVATE millsim_study millsim_observe GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
   MILLSIM_BROKEN_PLUGIN_DIR="${MILLSIM_BROKEN_PLUGIN_DIR}"
+  MILLSIM_LAW_TEST_PLUGIN_DIR="${MILLSIM_LAW_TEST_PLUGIN_DIR}"
   MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MILLSIM_CLI="$<TARGET_FILE:millsim>"
   $<$<BOOL:${MILLSIM_WITH_MPI}>:MILLSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
-add_dependencies(millsim_tests millsim linear_spring_dashpot hertz_mindlin rectangular_lifters
+add_dependencies(millsim_tests millsim linear_spring_dashpot hertz_mindlin walton_braun
+                 ${MILLSIM_LAW_TEST_PLUGIN_TARGETS} rectangular_lifters
                  trapezoidal_lifters triangular_lifters semicircular_lifters
                  ${MILLSIM_BROKEN_PLUGIN_TARGETS})
 gtest_discover_tests(millsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

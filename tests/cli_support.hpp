@@ -18,8 +18,9 @@ struct CliResult {
   std::string output; // stdout and stderr
 };
 
-inline CliResult run_millsim(const std::string& args) {
-  const std::string command = std::string(MILLSIM_CLI) + " " + args + " 2>&1";
+// `environment`: assignments such as "NAME=value" put before the command.
+inline CliResult run_millsim(const std::string& args, const std::string& environment = "") {
+  const std::string command = environment + " " + std::string(MILLSIM_CLI) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string output;
   std::array<char, 4096> buffer{};

@@ -61,8 +61,29 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Refusal{"wrong_abi_major", "rebuild the plugin against this millsim"},
                       Refusal{"newer_abi_minor", "update millsim or rebuild the plugin"},
                       Refusal{"wrong_struct_size", "struct millsim_contact_batch is"},
-                      Refusal{"no_manifest", "end the plugin's source with MILLSIM_CONTACT_LAW"}),
+                      Refusal{"no_manifest", "end the plugin's source with MILLSIM_CONTACT_LAW"},
+                      Refusal{"default_outside_bounds",
+                              "plugin 'default_outside_bounds' declares the parameter "
+                              "'restitution', but its default 1.5 lies outside its own bounds "
+                              "(0, 1]; fix the default or the bounds"},
+                      Refusal{"misnamed", "rename the file or the plugin"}),
     [](const auto& p) { return p.param.plugin; });
+
+TEST(BrokenPlugins, AskingForTheNameARefusedFileRegistersSaysWhyItWasRefused) {
+  PluginRegistry registry({broken_dir / "misnamed"});
+  try {
+    registry.load("ghost_law", MILLSIM_KIND_CONTACT_LAW);
+    FAIL() << "ghost_law was loaded";
+  } catch (const PluginError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("a file that registers this name was refused"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find(fs::weakly_canonical(broken_dir / "misnamed" / "misnamed.so").string() +
+                           ": registers the name 'ghost_law'"),
+              std::string::npos)
+        << message;
+  }
+}
 
 TEST(BrokenPlugins, ADuplicateNameIsReportedAndTheFirstOnThePathWins) {
   const fs::path a = broken_dir / "twin_a";

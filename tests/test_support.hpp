@@ -1,6 +1,7 @@
 // Helpers shared by the tests: plugins from the build tree, simple liners, balls.
 #pragma once
 
+#include "conformance/law_conformance.hpp"
 #include "core/balls.hpp"
 #include "core/engine.hpp"
 #include "plugins/contact_model.hpp"
@@ -40,26 +41,6 @@ inline std::shared_ptr<const ContactModel> linear_law(double k_n, double k_t, do
                                                       double mu_r = 0.0, double clamp = 0.0) {
   return std::make_shared<ContactModel>(linear_law_plugin(),
                                         std::vector<double>{k_n, k_t, e, mu, mu_r, clamp});
-}
-
-// A law's parameters in declared order: its defaults with the named ones replaced.
-inline std::vector<double> law_values(const Plugin& law,
-                                      const std::vector<std::pair<std::string, double>>& set) {
-  std::vector<double> values;
-  for (const millsim_param_spec& spec : law.params()) {
-    double v = spec.default_value;
-    for (const auto& [name, value] : set)
-      if (name == spec.name) v = value;
-    values.push_back(v);
-  }
-  return values;
-}
-
-// Whether a law declares a parameter of this name.
-inline bool declares(const Plugin& law, const std::string& name) {
-  for (const millsim_param_spec& spec : law.params())
-    if (name == spec.name) return true;
-  return false;
 }
 
 // The outline of rectangular_lifters: {count, height, width, offset} on a shell of radius r.

@@ -67,6 +67,7 @@ EventHit RungeKuttaImpact::run_until(ScaledImpact& impact, double s0, const Impa
   ImpactState y = y0;
   constexpr int max_steps = 1000000;
   for (int n = 0; n < max_steps && s < s_max; ++n) {
+    h = std::min(h, max_step_);
     const Step step = dormand_prince(impact, y, h);
     double err = 0.0;
     for (size_t i = 0; i < 2; ++i)
@@ -99,9 +100,13 @@ EventHit RungeKuttaImpact::run_until(ScaledImpact& impact, double s0, const Impa
       if (!found || s + hi < best.s) best = {s + hi, y_hi, e};
       found = true;
     }
-    if (found) return best;
+    if (found) {
+      impact.commit(best.y, best.s - s);
+      return best;
+    }
     s += h;
     y = step.y;
+    impact.commit(y, h);
     h *= std::min(5.0, grow);
   }
   throw std::runtime_error("the single contact did not reach its next event; the contact law "

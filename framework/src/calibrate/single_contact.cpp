@@ -18,7 +18,8 @@ std::optional<ImpactPair> parse_impact_pair(std::string_view name) {
   return std::nullopt;
 }
 
-NormalForce::NormalForce(const ContactModel& law, double m_eff, double r_eff) : law_(law) {
+NormalForce::NormalForce(const ContactModel& law, double m_eff, double r_eff)
+    : law_(law), committed_(law.history_width(), 0.0) {
   batch_.history_width = law.history_width();
   batch_.resize(1);
   batch_.m_eff[0] = m_eff;
@@ -28,10 +29,19 @@ NormalForce::NormalForce(const ContactModel& law, double m_eff, double r_eff) : 
 }
 
 double NormalForce::operator()(double overlap, double overlap_rate) {
+  return evaluate(overlap, overlap_rate, 0.0);
+}
+
+void NormalForce::commit(double overlap, double overlap_rate, double dt) {
+  evaluate(overlap, overlap_rate, dt);
+  std::copy(batch_.history.begin(), batch_.history.end(), committed_.begin());
+}
+
+double NormalForce::evaluate(double overlap, double overlap_rate, double dt) {
   batch_.overlap[0] = overlap;
   batch_.overlap_rate[0] = overlap_rate;
-  std::fill(batch_.history.begin(), batch_.history.end(), 0.0);
-  millsim_contact_batch view = batch_.view(0.0);
+  std::copy(committed_.begin(), committed_.end(), batch_.history.begin());
+  millsim_contact_batch view = batch_.view(dt);
   law_.evaluate(view);
   ++evaluations_;
   const double f = batch_.force_normal[0];
@@ -44,8 +54,9 @@ double NormalForce::operator()(double overlap, double overlap_rate) {
   return f;
 }
 
-ScaledImpact::ScaledImpact(const ContactModel& law, const ImpactCase& impact)
-    : force_(law, impact.m_eff(), impact.r_eff()), m_eff_(impact.m_eff()), speed_(impact.speed) {
+ScaledImpact::ScaledImpact(const ContactModel& law, const ImpactCase& impact, bool carry_history)
+    : force_(law, impact.m_eff(), impact.r_eff()), carry_history_(carry_history),
+      m_eff_(impact.m_eff()), speed_(impact.speed) {
   if (!(impact.speed > 0.0) || !(impact.ball_mass > 0.0) || !(impact.ball_radius > 0.0))
     throw std::invalid_argument("an impact needs a positive speed, ball mass and radius");
   // The law's own estimate of the contact duration sets the scales; a sinusoidal overlap of
@@ -63,6 +74,29 @@ double ScaledImpact::force(const ImpactState& y) {
   const double f = force_(y[0] * length_, y[1] * speed_);
   min_force_ = std::min(min_force_, f);
   return f;
+}
+
+void ScaledImpact::commit(const ImpactState& y, double ds) {
+  if (carry_history_ && y[0] > 0.0) force_.commit(y[0] * length_, y[1] * speed_, ds * time_);
+}
+
+bool history_acts_in_normal_impact(const ContactModel& law, const ImpactCase& impact) {
+  if (law.history_width() == 0) return false;
+  const TimeScales t = law.time_scales(impact.m_eff(), impact.m_eff(), impact.r_eff(), impact.speed);
+  if (!(t.contact_time > 0.0) || !std::isfinite(t.contact_time)) return false; // see ScaledImpact
+  const double length = impact.speed * t.contact_time / std::numbers::pi;
+  const double dt = t.contact_time / 100.0;
+  NormalForce carried(law, impact.m_eff(), impact.r_eff());
+  NormalForce fresh(law, impact.m_eff(), impact.r_eff()); // always from a zero history
+  // Loading, the largest overlap, unloading: as the engine's steps would see them.
+  const double steps[][2] = {{0.3, 1.0}, {0.7, 0.7}, {1.0, 0.0}, {0.7, -0.7}, {0.3, -1.0}};
+  for (const auto& s : steps) {
+    const double overlap = s[0] * length;
+    const double rate = s[1] * impact.speed;
+    if (carried(overlap, rate) != fresh(overlap, rate)) return true;
+    carried.commit(overlap, rate, dt);
+  }
+  return false;
 }
 
 ImpactState ScaledImpact::derivative(const ImpactState& y) {
@@ -86,8 +120,8 @@ double ScaledImpact::event_value(ImpactEvent event, const ImpactState& y) {
 }
 
 ImpactResult integrate_impact(const ContactModel& law, const ImpactCase& impact,
-                              ImpactIntegrator& integrator) {
-  ScaledImpact sys(law, impact);
+                              ImpactIntegrator& integrator, bool carry_history) {
+  ScaledImpact sys(law, impact, carry_history);
   // Generous bound: a contact lasting 50 times the law's own estimate is broken.
   const double s_max = 50.0 * std::numbers::pi;
   const ImpactEvent phase_a[] = {ImpactEvent::max_overlap};
@@ -108,6 +142,7 @@ ImpactResult integrate_impact(const ContactModel& law, const ImpactCase& impact,
   r.restitution = -end.y[1];
   r.overlap_time = end.s * sys.time();
   r.contact_time = pulls ? r.overlap_time : b.s * sys.time();
+  r.max_overlap_time = a.s * sys.time();
   r.max_overlap = a.y[0] * sys.length();
   r.max_overlap_fraction = r.max_overlap / impact.ball_radius;
   r.pulls = pulls;

@@ -9,6 +9,14 @@
 //   C  (when B ended on F_n = 0 with overlap left) until the overlap is zero. A law that
 //      clamps its force at zero exerts none here, so the bodies have separated at the end
 //      of B; a law that does not clamp pulls during C.
+//
+// History: most laws keep only tangential memory, which does not change the normal force of a
+// normal impact; then every force evaluation gets a zero history ("history-free"). A law
+// whose normal force depends on its history (a hysteretic law's permanent overlap, say;
+// history_acts_in_normal_impact() finds out) is integrated as the engine runs it: every
+// trial evaluation starts from the history of the last accepted step, and each accepted
+// step calls evaluate() once more with its length as dt and keeps the history the law
+// writes.
 #pragma once
 
 #include "core/contact_batch_buffer.hpp"
@@ -19,6 +27,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace millsim {
 
@@ -43,28 +52,45 @@ struct ImpactResult {
   double restitution;          // v_out / v_in, normal [1]
   double contact_time;         // first touch until the normal force has ended [s]
   double overlap_time;         // first touch until the overlap is zero again [s]
+  double max_overlap_time;     // first touch until the largest overlap [s]
   double max_overlap;          // [m]
   double max_overlap_fraction; // max_overlap / ball radius [1]
   bool pulls;                  // the law exerted an attractive force during phase C
   long force_evaluations;
   std::string integrator; // "cvode" or "dormand-prince"
+  // "history-free", or "step-refinement" (see reference_impact.hpp).
+  std::string reference = "history-free";
+  // step-refinement: |extrapolated - finest| of the restitution, and the finest level's
+  // steps per contact (largest step pi / N in scaled time); 0 when history-free.
+  double restitution_uncertainty = 0.0;
+  int refinement_steps = 0;
 };
 
 // F_n of one contact from the law's evaluate() on a batch of one, with no tangential motion
-// and spin. Every call gets a fresh (zero) history and dt = 0: a trial evaluation of an
-// integrator never changes contact state, and the normal force of a normal impact does not
-// depend on the history.
+// and spin. Every call starts from the committed history (zero until commit() is called) with
+// dt = 0: a trial evaluation of an integrator never changes contact state.
 class NormalForce {
 public:
   NormalForce(const ContactModel& law, double m_eff, double r_eff);
   double operator()(double overlap, double overlap_rate);
+  // One step of the engine ending at this state, `dt` [s] long: keeps the history written.
+  void commit(double overlap, double overlap_rate, double dt);
+  std::span<const double> history() const { return committed_; }
   long evaluations() const { return evaluations_; }
 
 private:
+  double evaluate(double overlap, double overlap_rate, double dt);
   const ContactModel& law_;
   ContactBatchBuffer batch_;
+  std::vector<double> committed_;
   long evaluations_ = 0;
 };
+
+// Whether the law's normal force depends on its history in a normal impact: over a few
+// engine-like steps of loading and unloading at the scales of `impact`, the force from the
+// history carried along differs from the force from a zero history. (Hertz-Mindlin keeps its
+// last shear stiffness as history: that changes, but not the normal force.)
+bool history_acts_in_normal_impact(const ContactModel& law, const ImpactCase& impact);
 
 using ImpactState = std::array<double, 2>; // scaled overlap x and overlap rate w
 
@@ -75,8 +101,11 @@ enum class ImpactEvent { max_overlap, force_zero, overlap_zero };
 // and the contact duration are of order one.
 class ScaledImpact {
 public:
-  ScaledImpact(const ContactModel& law, const ImpactCase& impact);
+  // `carry_history`: commit() keeps the law's history from step to step (else a no-op).
+  ScaledImpact(const ContactModel& law, const ImpactCase& impact, bool carry_history = false);
   ImpactState derivative(const ImpactState& y);
+  // An integrator accepted a step of scaled length ds ending at y.
+  void commit(const ImpactState& y, double ds);
   double force(const ImpactState& y); // F_n [N]; zero without overlap
   // Decreases through zero at the event: w, F_n / peak scale (less 1e-10), x.
   double event_value(ImpactEvent event, const ImpactState& y);
@@ -89,6 +118,7 @@ public:
 
 private:
   NormalForce force_;
+  bool carry_history_;
   double m_eff_, speed_;
   double length_, time_, force_scale_;
   double min_force_ = 0.0;
@@ -110,8 +140,9 @@ public:
   virtual std::string name() const = 0;
 };
 
-// Runs phases A, B, C with `integrator`.
+// Runs phases A, B, C with `integrator` (which must commit its accepted steps when
+// `carry_history`).
 ImpactResult integrate_impact(const ContactModel& law, const ImpactCase& impact,
-                              ImpactIntegrator& integrator);
+                              ImpactIntegrator& integrator, bool carry_history = false);
 
 } // namespace millsim

@@ -6,6 +6,7 @@
 #include <boost/math/tools/roots.hpp>
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -37,23 +38,52 @@ ParameterCalibration calibrate_parameter(const PluginHandle& law,
     c.achieved = kind == ImpactTarget::max_overlap ? r.max_overlap : r.contact_time;
     return std::log(c.achieved / target);
   };
+  // A trial value whose prepare() refuses it lies outside the law's domain: nullopt, and
+  // the message is kept for the report.
+  std::string refusal;
+  auto trial_misfit = [&](double u) -> std::optional<double> {
+    try {
+      return misfit(u);
+    } catch (const PluginError& e) {
+      refusal = e.what();
+      return std::nullopt;
+    }
+  };
   const double u0 = std::log(values[index]);
   const double f0 = misfit(u0);
-  // Which way the quantity moves: probe a little above the scene's value.
-  const double rising = misfit(u0 + 0.01) > f0 ? 1.0 : -1.0;
-  const double step = std::log(4.0) * (f0 > 0.0 ? -rising : rising);
+  // Which way the quantity moves: probe a little above the scene's value (below, when the law
+  // refuses that).
+  double probe = 0.01;
+  auto f_probe = trial_misfit(u0 + probe);
+  if (!f_probe) f_probe = trial_misfit(u0 - (probe = -0.01));
+  if (!f_probe) throw std::runtime_error(refusal);
+  const double rising = (*f_probe > f0) == (probe > 0.0) ? 1.0 : -1.0;
+  double step = std::log(4.0) * (f0 > 0.0 ? -rising : rising);
   double a = u0, fa = f0, b = u0, fb = f0;
   const double u_limit = std::log(1e30);
-  while (fa * fb > 0.0 && std::abs(b + step) < u_limit) {
+  // Bracket by factors of 4; a refused trial halves the factor, so the bracket ends at the
+  // edge of the domain when the root is not inside it.
+  while (fa * fb > 0.0 && std::abs(b + step) < u_limit && std::abs(step) > 1e-9) {
+    const auto f = trial_misfit(b + step);
+    if (!f) {
+      step *= 0.5;
+      continue;
+    }
     a = b;
     fa = fb;
     b += step;
-    fb = misfit(b);
+    fb = *f;
   }
   if (fa * fb > 0.0) {
     std::ostringstream why;
-    why << "no value of '" << c.parameter << "' between 1e-30 and 1e30 gives the target "
-        << target;
+    if (std::abs(step) <= 1e-9) {
+      why << "no value of '" << c.parameter << "' that the law accepts gives the target "
+          << target << ": the valid values end at about " << std::exp(b) << " (which gives "
+          << c.achieved << "); beyond it " << refusal;
+    } else {
+      why << "no value of '" << c.parameter << "' between 1e-30 and 1e30 gives the target "
+          << target;
+    }
     throw std::runtime_error(why.str());
   }
   if (a > b) {

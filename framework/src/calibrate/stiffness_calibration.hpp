@@ -26,8 +26,10 @@ struct ParameterCalibration {
 };
 
 // Searches values[index] > 0 on a logarithmic scale (bracket by factors of 4 from the
-// scene's value, then TOMS 748) until the target is met to 1e-9 relative. Throws
-// std::runtime_error when no positive value within 1e-30 ... 1e30 meets it.
+// scene's value, then TOMS 748) until the target is met to 1e-9 relative. A trial value that
+// the law's prepare() refuses is outside its domain: the bracketing step is halved and the
+// search goes on. Throws std::runtime_error when no positive value within 1e-30 ... 1e30, or
+// none the law accepts, meets it (then naming where the valid values end and why).
 ParameterCalibration calibrate_parameter(const PluginHandle& law,
                                          const std::vector<double>& values, size_t index,
                                          const ImpactCase& impact, ImpactTarget kind,

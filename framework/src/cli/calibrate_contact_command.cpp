@@ -172,6 +172,10 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
   else
     fmt::print("restitution: realised {:.10g} (the law flags no restitution parameter)\n",
                ref.restitution);
+  if (ref.reference == "step-refinement")
+    fmt::print("the law's history acts in a normal impact: the reference carries it from step "
+               "to step, refined to pi/{} per step and extrapolated (restitution to {:.2g})\n",
+               ref.refinement_steps, ref.restitution_uncertainty);
   fmt::print("{} reference ({:.3g} ms, {} force evaluations): contact time {:.6g} s{}, largest "
              "overlap {:.6g} m = {:.4g} % of the radius\n",
              ref.integrator, 1e3 * solver_wall_s, ref.force_evaluations, ref.contact_time,
@@ -196,6 +200,7 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
       {"pair", o.pair},
       {"law", std::string(law->name())},
       {"integrator", ref.integrator},
+      {"reference", ref.reference},
       {"impact_velocity_m_s", impact.speed},
       {"ball_diameter_m", 2.0 * impact.ball_radius},
       {"m_eff_kg", impact.m_eff()},
@@ -213,6 +218,10 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
       {"scene_recommended_time_step_s", advice.recommended},
       {"time_step_s", dt},
   };
+  if (ref.reference == "step-refinement") {
+    json.insert("refinement_steps_per_contact", ref.refinement_steps);
+    json.insert("restitution_uncertainty", ref.restitution_uncertainty);
+  }
   if (restitution) {
     json.insert("restitution_parameter", restitution->parameter);
     json.insert("restitution_input", restitution->input);

@@ -1,6 +1,7 @@
 // millsim: power draw of tumbling ball mills by 2D DEM (Datta, Mishra & Rajamani 1999).
 #include "cli/calibrate_contact_command.hpp"
 #include "cli/calibrate_power_command.hpp"
+#include "cli/plugin_test_command.hpp"
 #include "cli/commands.hpp"
 #include "cli/convergence_command.hpp"
 #include "cli/exit_codes.hpp"
@@ -84,6 +85,9 @@ int main(int argc, char** argv) {
   ConvergenceOptions convergence;
   auto* convergence_cmd = add_convergence_command(app, convergence);
 
+  PluginTestOptions plugin_test;
+  auto* plugin_test_cmd = add_plugin_command(app, plugin_test);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run_cmd) return run_command(run);
@@ -95,6 +99,7 @@ int main(int argc, char** argv) {
     if (*convergence_cmd) return convergence_command(convergence);
     if (*formulas_cmd) return formulas_command(formulas_scene, formulas_overrides);
     if (*calibrate_contact_cmd) return calibrate_contact_command(calibrate_contact);
+    if (*plugin_test_cmd) return plugin_test_command(plugin_test);
   } catch (const millsim::SceneError& e) {
     fmt::print(stderr, "millsim: {}\n", e.what());
     return exit_bad_input;

@@ -4,6 +4,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <sstream>
@@ -21,6 +22,23 @@ std::string joined(const std::vector<fs::path>& paths) {
   for (const auto& p : paths)
     out += (out.empty() ? "" : ", ") + p.string();
   return out.empty() ? "(nothing)" : out;
+}
+
+// What is wrong with a parameter's declared default, or "" (a required one has none).
+std::string default_problem(const millsim_param_spec& p) {
+  if (p.flags & MILLSIM_PARAM_REQUIRED) return {};
+  const double v = p.default_value;
+  std::ostringstream why;
+  const bool low = (p.flags & MILLSIM_PARAM_MIN_EXCLUSIVE) ? !(v > p.min_value) : !(v >= p.min_value);
+  const bool high = (p.flags & MILLSIM_PARAM_MAX_EXCLUSIVE) ? !(v < p.max_value) : !(v <= p.max_value);
+  if (std::isnan(v) || low || high) {
+    why << "its default " << v << " lies outside its own bounds "
+        << ((p.flags & MILLSIM_PARAM_MIN_EXCLUSIVE) ? "(" : "[") << p.min_value << ", "
+        << p.max_value << ((p.flags & MILLSIM_PARAM_MAX_EXCLUSIVE) ? ")" : "]");
+  } else if ((p.flags & MILLSIM_PARAM_INTEGER) && v != std::round(v)) {
+    why << "its default " << v << " is not a whole number but the parameter is integer";
+  }
+  return why.str();
 }
 
 } // namespace
@@ -102,6 +120,16 @@ std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& p
            ": the manifest declares no complete contact law or geometry (kind or function "
            "pointers missing); use MILLSIM_CONTACT_LAW or MILLSIM_GEOMETRY from millsim/sdk.hpp";
   }
+  const millsim_param_spec* params = law ? m->contact_law->params : m->geometry->params;
+  const size_t n_params = law ? m->contact_law->n_params : m->geometry->n_params;
+  for (size_t i = 0; i < n_params; ++i) {
+    if (std::string problem = default_problem(params[i]); !problem.empty()) {
+      why << path.string() << ": plugin '" << m->name << "' declares the parameter '"
+          << (params[i].name ? params[i].name : "") << "', but " << problem
+          << "; fix the default or the bounds in the plugin's params[]";
+      return why.str();
+    }
+  }
   return {};
 }
 
@@ -140,19 +168,29 @@ PluginHandle PluginRegistry::open(const fs::path& file) {
   }
   const auto manifest_fn = library->get<const millsim_plugin_manifest*()>(MILLSIM_MANIFEST_SYMBOL);
   const millsim_plugin_manifest* manifest = manifest_fn();
-  if (std::string problem = manifest_problem(manifest, canonical); !problem.empty())
-    throw PluginError(problem);
+  if (std::string problem = manifest_problem(manifest, canonical); !problem.empty()) {
+    // The name is only read from a manifest laid out as this host's.
+    const bool readable = manifest && manifest->abi_major == MILLSIM_ABI_MAJOR &&
+                          manifest->manifest_size == sizeof(millsim_plugin_manifest) &&
+                          manifest->name;
+    throw PluginError(problem, readable ? manifest->name : "");
+  }
   auto handle = std::make_shared<const Plugin>(std::move(library), manifest, canonical);
   loaded_.push_back(handle);
   return handle;
 }
 
-PluginHandle PluginRegistry::load(std::string_view name, int32_t kind) {
+PluginHandle PluginRegistry::find(std::string_view name) {
   for (const auto& dir : search_path_) {
     const fs::path file = dir / (std::string(name) + plugin_suffix);
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) continue;
-    PluginHandle plugin = open(file);
+    if (fs::is_regular_file(file, ec)) return open(file);
+  }
+  return nullptr;
+}
+
+PluginHandle PluginRegistry::load(std::string_view name, int32_t kind) {
+  if (PluginHandle plugin = find(name)) {
     if (plugin->kind() != kind) {
       throw PluginError(plugin->path().string() + ": '" + std::string(name) + "' is a " +
                         std::string(kind_name(plugin->kind())) + ", not a " +
@@ -160,17 +198,32 @@ PluginHandle PluginRegistry::load(std::string_view name, int32_t kind) {
     }
     return plugin;
   }
+  not_found(name, kind_name(kind), [&](const Plugin& p) { return p.kind() == kind; });
+}
+
+PluginHandle PluginRegistry::load(std::string_view name) {
+  if (PluginHandle plugin = find(name)) return plugin;
+  not_found(name, "contact law or geometry", [](const Plugin&) { return true; });
+}
+
+void PluginRegistry::not_found(std::string_view name, std::string_view what,
+                               const std::function<bool(const Plugin&)>& listed) {
   std::vector<std::string> problems;
   std::string available;
   for (const auto& p : discover(problems))
-    if (p->kind() == kind) available += (available.empty() ? "" : ", ") + std::string(p->name());
-  throw PluginError("no " + std::string(kind_name(kind)) + " plugin named '" + std::string(name) +
+    if (listed(*p)) available += (available.empty() ? "" : ", ") + std::string(p->name());
+  for (const auto& [registered, why] : refused_)
+    if (registered == name)
+      throw PluginError("no " + std::string(what) + " plugin named '" + std::string(name) +
+                        "' could be loaded: a file that registers this name was refused: " + why);
+  throw PluginError("no " + std::string(what) + " plugin named '" + std::string(name) +
                     "'; available: " + (available.empty() ? "none" : available) +
                     "; searched: " + joined(search_path_));
 }
 
 std::vector<PluginHandle> PluginRegistry::discover(std::vector<std::string>& problems) {
   std::vector<PluginHandle> found;
+  refused_.clear();
   std::map<std::string, fs::path> names; // registered name -> the file that won it
   for (const auto& dir : search_path_) {
     std::error_code ec;
@@ -196,6 +249,7 @@ std::vector<PluginHandle> PluginRegistry::discover(std::vector<std::string>& pro
         found.push_back(p);
       } catch (const PluginError& e) {
         problems.emplace_back(e.what());
+        if (!e.registered_name().empty()) refused_.emplace_back(e.registered_name(), e.what());
       }
     }
   }

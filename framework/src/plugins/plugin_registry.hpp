@@ -4,11 +4,13 @@
 #include <millsim/plugin_api.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace boost::dll {
@@ -19,7 +21,13 @@ namespace millsim {
 
 class PluginError : public std::runtime_error {
 public:
-  using std::runtime_error::runtime_error;
+  // `registered_name`: the name a refused library's manifest registers, when it has one.
+  explicit PluginError(const std::string& message, std::string registered_name = {})
+      : std::runtime_error(message), registered_name_(std::move(registered_name)) {}
+  const std::string& registered_name() const { return registered_name_; }
+
+private:
+  std::string registered_name_;
 };
 
 std::string_view kind_name(int32_t kind);
@@ -58,8 +66,12 @@ public:
   static std::vector<std::filesystem::path>
   standard_search_path(const std::vector<std::filesystem::path>& scene_paths);
 
-  // Loads NAME.so from the first directory of the search path that has it.
+  // Loads NAME.so from the first directory of the search path that has it. Throws
+  // PluginError when there is none (saying so when a refused file registers that name), or
+  // when it is not of `kind`.
   PluginHandle load(std::string_view name, int32_t kind);
+  // The same for a plugin of either kind.
+  PluginHandle load(std::string_view name);
 
   // Every plugin on the search path (first one of each name wins); problems with other
   // libraries, and every later library with a name already found, are appended to
@@ -70,8 +82,13 @@ public:
 
 private:
   PluginHandle open(const std::filesystem::path& file);
+  PluginHandle find(std::string_view name); // null when no directory has NAME.so
+  [[noreturn]] void not_found(std::string_view name, std::string_view what,
+                              const std::function<bool(const Plugin&)>& listed);
   std::vector<std::filesystem::path> search_path_;
   std::vector<PluginHandle> loaded_;
+  // (registered name, why) of every library discover() refused after reading its manifest
+  std::vector<std::pair<std::string, std::string>> refused_;
 };
 
 } // namespace millsim

@@ -1,0 +1,85 @@
+// Hysteretic (elasto-plastic) normal law of Walton & Braun (1986) with a Coulomb-capped
+// shear spring: the example of a law whose normal force depends on its history.
+//
+// Normal:     loading F_n = k1 delta, unloading F_n = k2 (delta - delta_0), k2 = k1 / e^2,
+//             delta_0 the permanent overlap (history), see walton_braun_normal.hpp.
+// Tangential: spring xi (history) without dashpot, F_t = -k_t xi, |F_t| <= mu F_n
+//             (millsim/sdk_contact.hpp).
+//
+// Modelling choices a user should know:
+// - The restitution sets the unloading stiffness k2 = k1 / e^2, so that a normal impact
+//   realises e = sqrt(k1 / k2) exactly at any velocity. It is flagged
+//   MILLSIM_PARAM_RESTITUTION: the host checks at start-up, with a reference that carries
+//   the history along the impact, that the realised restitution is the requested one (here
+//   it is, to round-off).
+// - The normal force is clamped at zero and there is no normal dashpot: all normal
+//   dissipation is the hysteresis, booked as normal damping work.
+// - The contact time and the critical step use the stiffer k2.
+#include "walton_braun_normal.hpp"
+
+#include <millsim/sdk.hpp>
+#include <millsim/sdk_contact.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace {
+
+struct WaltonBraun {
+  static constexpr const char* name = "walton_braun";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* summary =
+      "hysteretic normal springs (loading k1, unloading k1/e^2), Coulomb-capped shear spring";
+  static constexpr const char* reference =
+      "Walton & Braun, J. Rheol. 30(5) 949-980 (1986); Thornton, Cummins & Cleary, Powder "
+      "Technol. 233 (2013) 30-46";
+
+  static constexpr millsim_param_spec params[] = {
+      {"loading_stiffness", "N/m", "normal spring constant k1 while loading", 4.0e5, 0.0,
+       millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"restitution", "1",
+       "coefficient of restitution of a normal impact: unloading stiffness k2 = k1 / e^2", 0.5,
+       0.0, 1.0, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_RESTITUTION},
+      {"shear_stiffness", "N/m", "shear spring constant k_t", 3.0e5, 0.0, millsim::sdk::unbounded,
+       MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},
+  };
+
+  static constexpr millsim_history_spec history[] = {
+      {"shear_displacement", "m", +1},
+      {"permanent_overlap", "m", +1},
+  };
+
+  struct Prepared {
+    double k1;  // [N/m]
+    double k2;  // [N/m]
+    double k_t; // [N/m]
+    double mu;  // [1]
+  };
+
+  static std::string prepare(const double* values, Prepared& p) {
+    p.k1 = values[0];
+    p.k2 = values[0] / (values[1] * values[1]);
+    p.k_t = values[2];
+    p.mu = values[3];
+    return {};
+  }
+
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+                    millsim::sdk::ContactOutput& out) noexcept {
+    millsim::walton_braun::normal_force(p.k1, p.k2, c.overlap, history[1], out);
+    millsim::sdk::coulomb_spring_dashpot(p.k_t, 0.0, p.mu * out.force_normal, c, history[0], out);
+  }
+
+  static void time_scales(const Prepared& p, double m_eff, double m_eff_tangential, double, double,
+                          double& contact_time, double& critical_time_step) {
+    contact_time = 0.5 * std::numbers::pi * (std::sqrt(m_eff / p.k1) + std::sqrt(m_eff / p.k2));
+    critical_time_step = 2.0 / std::max(std::sqrt(p.k2 / m_eff), std::sqrt(p.k_t / m_eff_tangential));
+  }
+};
+
+} // namespace
+
+MILLSIM_CONTACT_LAW(WaltonBraun)
