@@ -3,10 +3,14 @@
 // loading half a quarter period of k1, unloading half a quarter period of k2, largest overlap
 // v sqrt(m_eff / k1)), the shipped law's flagged restitution calibrating to its target, and
 // the engine's explicit run agreeing with the reference. Laws whose history stays zero in a
-// normal impact keep the history-free reference.
+// normal impact keep the history-free reference. The commands: `calibrate contact`, the
+// single-contact part of `convergence`, the start-up calibration in `check`, and the stiffness
+// calibration's bracket going past trial values that the law's prepare() refuses.
+#include "calibrate/contact_convergence.hpp"
 #include "calibrate/explicit_impact.hpp"
 #include "calibrate/reference_impact.hpp"
 #include "calibrate/restitution_calibration.hpp"
+#include "cli_support.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -92,6 +96,68 @@ TEST(HistoryReference, LawsWithTangentialHistoryOnlyStayHistoryFree) {
   }
   const ContactModel hysteretic(stiffness_law(), {k1, 4.0 * k1});
   EXPECT_TRUE(history_acts_in_normal_impact(hysteretic, impacts()[0]));
+}
+
+TEST(HistoryReference, ConvergenceMeasuresTheEngineAgainstTheHystereticReference) {
+  const auto law = std::make_shared<const ContactModel>(stiffness_law(),
+                                                        std::vector<double>{k1, 4.0 * k1});
+  const ContactConvergence c = contact_convergence(law, impacts()[0]);
+  EXPECT_NEAR(c.reference.restitution, 0.5, 1e-6);
+  EXPECT_EQ(c.reference.integrator, "dormand-prince-step-refinement");
+  // The explicit error shrinks with the step and is small at N = 200 (history-blind: -0.5).
+  EXPECT_LT(std::abs(c.rows.back().restitution_error), 5e-3);
+  EXPECT_LT(std::abs(c.rows.back().restitution_error), std::abs(c.rows.front().restitution_error));
+}
+
+const std::string law_test_path = std::string("MILLSIM_PLUGIN_PATH=") + MILLSIM_LAW_TEST_PLUGIN_DIR;
+
+TEST(HistoryReferenceCli, CalibrateContactReportsTheHystereticRestitution) {
+  const auto dir = fresh_test_dir("history_calibrate_contact");
+  const CliResult r = run_millsim("calibrate contact " + small_mill_scene +
+                                  " --set contact.law=walton_braun --set contact.restitution=0.3"
+                                  " --pair ball-liner --output " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string json = read_text(dir / "contact.json");
+  EXPECT_NEAR(json_number(json, "restitution_realised"), 0.3, 1e-6) << json;
+  EXPECT_NE(json.find("\"reference\" : \"step-refinement\""), std::string::npos) << json;
+  EXPECT_NEAR(json_number(json, "restitution_explicit"), 0.3, 2e-2) << json;
+}
+
+TEST(HistoryReferenceCli, CheckCalibratesTheFlaggedRestitutionAtStartUp) {
+  const CliResult r = run_millsim("check " + small_mill_scene + " --set contact.law=walton_braun");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("ball-ball restitution: target 0.5, passed to the law 0.5, realised 0.5"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(HistoryReferenceCli, StiffnessBracketGoesPastRefusedTrials) {
+  // k2 = 1e6: the first bracketing trial, k1 = 4 x 4e5, is refused (k2 < k1); the root, k1 =
+  // m_eff v^2 / delta^2 for the largest overlap delta, lies below k2.
+  const auto dir = fresh_test_dir("history_bracket");
+  const CliResult r = run_millsim("calibrate contact " + small_mill_scene +
+                                      " --set contact.law=walton_braun_stiffnesses --set "
+                                      "contact.unloading_stiffness=1e6 --target-overlap 3e-4 "
+                                      "--parameter loading_stiffness --output " + dir.string(),
+                                  law_test_path);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string json = read_text(dir / "contact.json");
+  const double m = json_number(json, "m_eff_kg");
+  const double v = json_number(json, "impact_velocity_m_s");
+  const double k = json_number(json, "value");
+  EXPECT_NEAR(k / (m * v * v / (3e-4 * 3e-4)), 1.0, 1e-6) << json;
+  EXPECT_NEAR(json_number(json, "restitution_realised"), std::sqrt(k / 1e6), 1e-6) << json;
+}
+
+TEST(HistoryReferenceCli, StiffnessCalibrationReportsTheValidRange) {
+  const CliResult r = run_millsim("calibrate contact " + small_mill_scene +
+                                      " --set contact.law=walton_braun_stiffnesses --target-overlap "
+                                      "1e-5 --parameter loading_stiffness --output " +
+                                      fresh_test_dir("history_range").string(),
+                                  law_test_path);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("the valid values end at about 1.6e+06"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("must be at least loading_stiffness"), std::string::npos) << r.output;
 }
 
 } // namespace
