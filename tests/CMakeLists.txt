@@ -35,6 +35,7 @@ add_executable(millsim_tests
   test_single_contact.cpp
   test_contact_calibration.cpp
   test_history_reference.cpp
+  test_study_plots.cpp
 )
 target_link_libraries(millsim_tests PRIVATE millsim_study millsim_observe GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE

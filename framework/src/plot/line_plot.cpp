@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -68,6 +69,57 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return ticks;
 }
 
+namespace {
+
+// The data ranges and their mapping to pixels.
+struct Frame {
+  Range xr, yr;
+  double pw = width - left - right, ph = height - top - bottom;
+  explicit Frame(const LinePlot& plot) {
+    for (const PlotSeries& s : plot.series)
+      for (size_t k = 0; k < s.x.size(); ++k) {
+        xr.add(s.x[k]);
+        const double e = s.error.empty() ? 0.0 : s.error[k];
+        yr.add(s.y[k] - e);
+        yr.add(s.y[k] + e);
+      }
+    yr.add(0.0); // power from zero: ratios between points read off the plot
+    xr.pad();
+    yr.pad();
+  }
+  double px(double x) const { return left + (x - xr.lo) / (xr.hi - xr.lo) * pw; }
+  double py(double y) const { return top + ph - (y - yr.lo) / (yr.hi - yr.lo) * ph; }
+};
+
+constexpr double legend_margin = 6.0; // [px] between the legend and the frame
+
+} // namespace
+
+int legend_corner(const LinePlot& plot, double w, double h) {
+  const Frame f(plot);
+  std::array<int, 4> covered{};
+  auto count = [&](double x, double y) {
+    for (int c = 0; c < 4; ++c) {
+      const double x0 = c % 2 == 0 ? left + legend_margin : left + f.pw - legend_margin - w;
+      const double y0 = c < 2 ? top + legend_margin : top + f.ph - legend_margin - h;
+      if (x >= x0 && x <= x0 + w && y >= y0 && y <= y0 + h) ++covered[static_cast<size_t>(c)];
+    }
+  };
+  constexpr int samples = 64; // per line piece
+  for (const PlotSeries& s : plot.series)
+    for (size_t k = 0; k < s.x.size(); ++k) {
+      const double e = s.error.empty() ? 0.0 : s.error[k];
+      for (int i = 0; i <= samples; ++i) {
+        const double u = static_cast<double>(i) / samples;
+        count(f.px(s.x[k]), f.py(s.y[k] - e + 2.0 * e * u));
+        if (k + 1 < s.x.size())
+          count(f.px(s.x[k] + u * (s.x[k + 1] - s.x[k])),
+                f.py(s.y[k] + u * (s.y[k + 1] - s.y[k])));
+      }
+    }
+  return static_cast<int>(std::min_element(covered.begin(), covered.end()) - covered.begin());
+}
+
 void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
       cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height), cairo_surface_destroy);
@@ -78,20 +130,12 @@ void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
   cairo_paint(cr);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 
-  Range xr, yr;
-  for (const PlotSeries& s : plot.series)
-    for (size_t k = 0; k < s.x.size(); ++k) {
-      xr.add(s.x[k]);
-      const double e = s.error.empty() ? 0.0 : s.error[k];
-      yr.add(s.y[k] - e);
-      yr.add(s.y[k] + e);
-    }
-  yr.add(0.0); // power from zero: ratios between points read off the plot
-  xr.pad();
-  yr.pad();
-  const double pw = width - left - right, ph = height - top - bottom;
-  const auto px = [&](double x) { return left + (x - xr.lo) / (xr.hi - xr.lo) * pw; };
-  const auto py = [&](double y) { return top + ph - (y - yr.lo) / (yr.hi - yr.lo) * ph; };
+  const Frame frame(plot);
+  const Range& xr = frame.xr;
+  const Range& yr = frame.yr;
+  const double pw = frame.pw, ph = frame.ph;
+  const auto px = [&](double x) { return frame.px(x); };
+  const auto py = [&](double y) { return frame.py(y); };
 
   // Frame, ticks, labels.
   cairo_set_source_rgb(cr, 0, 0, 0);
@@ -162,21 +206,25 @@ void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
     cairo_text_extents(cr, s.name.c_str(), &e);
     legend_width = std::max(legend_width, e.x_advance);
   }
+  const double box_w = legend_width + 48;
+  const double box_h = 18.0 * static_cast<double>(plot.series.size()) + 4;
+  const int corner = legend_corner(plot, box_w, box_h);
+  const double bx = corner % 2 == 0 ? left + legend_margin : left + pw - legend_margin - box_w;
+  const double by = corner < 2 ? top + legend_margin : top + ph - legend_margin - box_h;
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85); // the legend stays readable over the data
-  cairo_rectangle(cr, left + 6, top + 6, legend_width + 48,
-                  18.0 * static_cast<double>(plot.series.size()) + 4);
+  cairo_rectangle(cr, bx, by, box_w, box_h);
   cairo_fill(cr);
-  double ly = top + 16;
+  double ly = by + 10;
   for (const PlotSeries& s : plot.series) {
     cairo_set_source_rgb(cr, s.rgb[0], s.rgb[1], s.rgb[2]);
     const double dash[] = {7.0, 5.0};
     cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0);
     cairo_set_line_width(cr, 2.0);
-    cairo_move_to(cr, left + 12, ly);
-    cairo_line_to(cr, left + 40, ly);
+    cairo_move_to(cr, bx + 6, ly);
+    cairo_line_to(cr, bx + 34, ly);
     cairo_stroke(cr);
     cairo_set_dash(cr, dash, 0, 0);
-    text_at(cr, s.name, left + 46, ly, 0.0, 0.5);
+    text_at(cr, s.name, bx + 40, ly, 0.0, 0.5);
     ly += 18;
   }
 

@@ -31,6 +31,11 @@ struct LinePlot {
 // Round tick positions covering [lo, hi], about `target` of them (1, 2 or 5 times 10^k).
 std::vector<double> nice_ticks(double lo, double hi, int target);
 
+// Where the legend goes: the corner of the plot area (0 top left, 1 top right, 2 bottom
+// left, 3 bottom right) whose box of w x h pixels the fewest samples along the series' lines
+// and error bars fall into; the first such corner on a tie.
+int legend_corner(const LinePlot& plot, double w, double h);
+
 // Throws std::runtime_error naming the file when Cairo cannot write it.
 void write_plot_png(const std::filesystem::path& file, const LinePlot& plot);
 

@@ -40,6 +40,16 @@ std::string scene_key_unit(const SceneSpec& scene, const std::string& key) {
   return "";
 }
 
+std::vector<std::pair<double, std::string>> axis_ticks(const StudyAxis& axis) {
+  const bool numeric = std::all_of(axis.numbers.begin(), axis.numbers.end(),
+                                   [](const auto& n) { return n.has_value(); });
+  std::vector<std::pair<double, std::string>> ticks;
+  if (numeric && !axis.labelled) return ticks;
+  for (size_t v = 0; v < axis.values.size(); ++v)
+    ticks.emplace_back(numeric ? *axis.numbers[v] : static_cast<double>(v), axis.labels[v]);
+  return ticks;
+}
+
 std::vector<std::filesystem::path> plot_study(const std::filesystem::path& dir,
                                               const StudySpec& study,
                                               const std::vector<StudyCase>& cases,
@@ -55,11 +65,7 @@ std::vector<std::filesystem::path> plot_study(const std::filesystem::path& dir,
     plot.y_label = "power [kW]";
     plot.title =
         fmt::format("power against {}: DEM (95 % interval) and empirical formulas", axis.key);
-    const bool numeric = std::all_of(axis.numbers.begin(), axis.numbers.end(),
-                                     [](const auto& n) { return n.has_value(); });
-    if (!numeric)
-      for (size_t v = 0; v < axis.values.size(); ++v)
-        plot.x_ticks.emplace_back(static_cast<double>(v), axis.labels[v]);
+    plot.x_ticks = axis_ticks(axis);
     for (size_t s = 0; s < series.size(); ++s) {
       PlotSeries dem, bond, arm;
       const std::string suffix = series[s].name.empty() ? "" : " (" + series[s].name + ")";

@@ -93,6 +93,7 @@ StudyAxis read_axis(const toml::node& node, size_t index, const std::string& sou
                        "labels must be strings, one per value");
     for (const toml::node& l : *list)
       axis.labels.push_back(*l.value<std::string>());
+    axis.labelled = true;
   } else {
     axis.labels = axis.values;
   }

@@ -29,6 +29,7 @@ struct StudyAxis {
   std::vector<std::string> values;            // TOML text, as for --set KEY=VALUE
   std::vector<std::optional<double>> numbers; // the value when it is a number
   std::vector<std::string> labels;            // for plot ticks; the value text when not given
+  bool labelled = false;                      // `labels` given in the study file
   std::vector<SourcePlace> places;            // of each value in the study file
   SourcePlace place;                          // of the axis' key
 };
