@@ -20,6 +20,10 @@ cmake --build "$work/build" >/dev/null
 plugin_dir="$work/build/plugins"
 test -f "$plugin_dir/linear_cohesion.so" || { echo "no plugin built"; exit 1; }
 
+# The conformance suite passes the template, given as a file and by name.
+"$work/prefix/bin/millsim" plugin test "$plugin_dir/linear_cohesion.so"
+MILLSIM_PLUGIN_PATH="$plugin_dir" "$build_dir/bin/millsim" plugin test linear_cohesion >/dev/null
+
 # Found through MILLSIM_PLUGIN_PATH: a full (short) run.
 MILLSIM_PLUGIN_PATH="$plugin_dir" "$build_dir/bin/millsim" run \
   "$source_dir/examples/plugin-template/scene.toml" --output "$work/out"
