@@ -15,7 +15,10 @@ for header in plugin_api.h sdk.hpp sdk_liner.hpp sdk_contact.hpp; do
 done
 
 cmake -S "$source_dir/examples/plugin-template" -B "$work/build" \
-  -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+# Without a build type the package makes it Release.
+grep -q "^CMAKE_BUILD_TYPE:STRING=Release" "$work/build/CMakeCache.txt" ||
+  { echo "the template does not build Release by default"; exit 1; }
 cmake --build "$work/build" >/dev/null
 plugin_dir="$work/build/plugins"
 test -f "$plugin_dir/linear_cohesion.so" || { echo "no plugin built"; exit 1; }

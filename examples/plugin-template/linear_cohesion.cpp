@@ -65,8 +65,7 @@ struct LinearCohesion {
   static std::string prepare(const double* values, Prepared& p) {
     p.k_n = values[0];
     p.k_t = values[1];
-    const double log_e = std::log(values[2]);
-    p.zeta = -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
+    p.zeta = millsim::sdk::damping_ratio_from_restitution(values[2]);
     p.mu = values[3];
     p.f_c = values[4];
     return {};

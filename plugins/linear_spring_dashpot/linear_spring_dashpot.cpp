@@ -80,13 +80,12 @@ struct LinearSpringDashpot {
   static std::string prepare(const double* values, Prepared& p) {
     p.k_n = values[0];
     p.k_t = values[1];
-    const double log_e = std::log(values[2]);
     p.clamp = values[5];
     // Unclamped: the closed form (zeta < 1). Clamped: the host calibrates the input anyway,
     // so it only has to be a monotone handle that reaches over-critical damping (zeta -> infinity
     // as e -> 0), which restitutions below 0.136 need once the force is clamped.
-    const double pi = std::numbers::pi;
-    p.zeta = -log_e / (p.clamp != 0.0 ? pi : std::sqrt(pi * pi + log_e * log_e));
+    p.zeta = p.clamp != 0.0 ? -std::log(values[2]) / std::numbers::pi
+                            : millsim::sdk::damping_ratio_from_restitution(values[2]);
     p.mu = values[3];
     p.mu_r = values[4];
     return {};

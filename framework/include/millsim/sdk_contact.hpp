@@ -7,8 +7,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace millsim::sdk {
+
+// Damping ratio zeta of a linear spring-dashpot whose normal impact (force not clamped at
+// zero) has the restitution e: zeta = -ln e / sqrt(pi^2 + ln^2 e), so that
+// e = exp(-zeta pi / sqrt(1 - zeta^2)). Then gamma = 2 zeta sqrt(k m_eff).
+inline double damping_ratio_from_restitution(double e) {
+  const double log_e = std::log(e);
+  return -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
+}
 
 // Tangential spring of stiffness k_t [N/m] on the shear displacement `xi` [m] (the law's
 // history, updated here) with a dashpot gamma_t [N s/m], capped at f_max = mu max(F_n, 0).
