@@ -36,8 +36,11 @@ add_executable(millsim_tests
   test_contact_calibration.cpp
   test_history_reference.cpp
   test_study_plots.cpp
+  test_uncertainty.cpp
 )
-target_link_libraries(millsim_tests PRIVATE millsim_study millsim_observe GTest::gtest_main millsim_warnings)
+target_link_libraries(millsim_tests PRIVATE millsim_uncertainty millsim_study millsim_run millsim_output millsim_observe
+                      millsim_formulas millsim_setup millsim_conformance millsim_calibrate millsim_scene millsim_core
+                      millsim_plugins millsim_stats fmt::fmt GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
   MILLSIM_BROKEN_PLUGIN_DIR="${MILLSIM_BROKEN_PLUGIN_DIR}"
@@ -45,10 +48,8 @@ target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MILLSIM_CLI="$<TARGET_FILE:millsim>"
   $<$<BOOL:${MILLSIM_WITH_MPI}>:MILLSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
-add_dependencies(millsim_tests millsim linear_spring_dashpot hertz_mindlin walton_braun
-                 ${MILLSIM_LAW_TEST_PLUGIN_TARGETS} rectangular_lifters
-                 trapezoidal_lifters triangular_lifters semicircular_lifters
-                 ${MILLSIM_BROKEN_PLUGIN_TARGETS})
+add_dependencies(millsim_tests millsim millsim_plugin_modules ${MILLSIM_BROKEN_PLUGIN_TARGETS}
+                 ${MILLSIM_LAW_TEST_PLUGIN_TARGETS})
 gtest_discover_tests(millsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # The SDK: install, build examples/plugin-template out of tree, run its scene.
@@ -68,3 +69,9 @@ add_test(NAME observers.vtk_files_open_in_vtk
          COMMAND ${MILLSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_output.py $<TARGET_FILE:millsim>
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/small_mill.toml ${CMAKE_CURRENT_BINARY_DIR}/vtk_check)
 set_tests_properties(observers.vtk_files_open_in_vtk PROPERTIES TIMEOUT 300)
+
+# The rooms of docs/architecture.md against the targets' links and the sources' #include lines.
+add_test(NAME architecture.rooms
+         COMMAND ${MILLSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.py
+                 ${PROJECT_SOURCE_DIR}/docs/architecture.md ${PROJECT_SOURCE_DIR}/framework/src
+                 ${PROJECT_BINARY_DIR}/room_links.txt)

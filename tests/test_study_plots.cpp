@@ -1,5 +1,5 @@
 // Study plots: tick labels of an axis and the legend's place.
-#include "plot/line_plot.hpp"
+#include "draw/line_plot.hpp"
 #include "study/study_plots.hpp"
 #include "study/study_spec.hpp"
 

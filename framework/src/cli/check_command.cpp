@@ -1,7 +1,9 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
+#include "uncertainty/measured_power.hpp"
+#include "uncertainty/prediction_design.hpp"
 
 #include <fmt/format.h>
 
@@ -12,6 +14,10 @@ namespace millsim::cli {
 int check_command(const std::string& file, const std::vector<std::string>& overrides) {
   const SceneSpec scene = load_scene(file, overrides);
   const MillModel model = build_mill(scene);
+  const std::vector<UncertainInput> uncertain =
+      file.empty() ? std::vector<UncertainInput>{} : checked_uncertain_inputs(file, overrides);
+  const std::optional<MeasuredPower> measured =
+      file.empty() ? std::nullopt : read_measured_power(parse_scene_file(file), file);
   std::cout << "# " << scene.source << ": valid. Resolved scene (defaults filled in):\n"
             << scene.resolved << "\n\n";
   if (scene.liner_profile)
@@ -38,6 +44,20 @@ int check_command(const std::string& file, const std::vector<std::string>& overr
     fmt::print(
         "# warning: the time step resolves the shortest contact in fewer than {:.0f} steps\n",
         TimeStepAdvice::steps_per_contact);
+  if (measured)
+    fmt::print("# [validation]: measured {} kW +- {} kW ({}) for millsim validate\n", measured->kw,
+               measured->uncertainty_kw, measured->basis);
+  if (!uncertain.empty()) {
+    fmt::print("# [uncertain]: {} input(s) for millsim predict, each valid at both ends of its "
+               "range:\n", uncertain.size());
+    for (const UncertainInput& u : uncertain) {
+      const auto ends = uncertain_extremes(u);
+      fmt::print("#   {}: {}\n", u.key,
+                 u.kind == DistributionKind::choice
+                     ? fmt::format("one of {} values", ends.size())
+                     : fmt::format("from {} to {}", ends.front(), ends.back()));
+    }
+  }
   return exit_ok;
 }
 
