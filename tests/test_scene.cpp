@@ -163,7 +163,7 @@ TEST(Scene, UnknownPluginListsWhatExists) {
   EXPECT_NE(message.find("contact.law"), std::string::npos) << message;
   EXPECT_NE(message.find("no contact law plugin named 'linear_spring'"), std::string::npos)
       << message;
-  EXPECT_NE(message.find("available: hertz_mindlin, linear_spring_dashpot;"), std::string::npos)
+  EXPECT_NE(message.find("available: hertz_mindlin, linear_spring_dashpot, walton_braun;"), std::string::npos)
       << message;
   EXPECT_NE(message.find("searched:"), std::string::npos) << message;
 }
