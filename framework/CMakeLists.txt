@@ -83,6 +83,12 @@ if(MILLSIM_WITH_SUNDIALS)
   target_link_libraries(millsim_calibrate PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
 endif()
 
+# Conformance suites of contact law and geometry plugins (`millsim plugin test`, the tests).
+millsim_room(conformance
+  SOURCES src/conformance/law_conformance.cpp src/conformance/geometry_conformance.cpp
+  ROOMS calibrate core plugins
+  PRIVATE fmt::fmt)
+
 # Mill set-up: a scene and the plugins it names to a ready engine.
 millsim_room(setup SOURCES src/setup/mill_setup.cpp ROOMS calibrate scene core plugins
              PRIVATE fmt::fmt)
@@ -176,13 +182,14 @@ add_executable(millsim
   src/cli/calibrate_power_command.cpp
   src/cli/convergence_command.cpp
   src/cli/calibrate_contact_command.cpp
+  src/cli/plugin_test_command.cpp
 )
 set(view ${CMAKE_CURRENT_BINARY_DIR}/rooms/cli)
 file(MAKE_DIRECTORY ${view})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/cli ${view}/cli SYMBOLIC)
 target_include_directories(millsim PRIVATE ${view})
 target_link_libraries(millsim PRIVATE millsim_uncertainty millsim_study millsim_run millsim_output millsim_observe
-                      millsim_draw millsim_formulas millsim_setup millsim_calibrate millsim_scene
+                      millsim_draw millsim_formulas millsim_setup millsim_conformance millsim_calibrate millsim_scene
                       millsim_core millsim_plugins millsim_io CLI11::CLI11 fmt::fmt
                       millsim_warnings)
 add_dependencies(millsim millsim_plugin_modules)

@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(broken_plugins)
+add_subdirectory(law_plugins)
 
 # Physics and geometry of the engine, the built-in contact law and liner geometry; scene
 # reading; the mill as a whole; the command line. Plugins are loaded from the directory the
@@ -33,19 +34,23 @@ add_executable(millsim_tests
   test_extreme_cases.cpp
   test_single_contact.cpp
   test_contact_calibration.cpp
+  test_history_reference.cpp
+  test_study_plots.cpp
   test_uncertainty.cpp
   test_joint_fit.cpp
 )
 target_link_libraries(millsim_tests PRIVATE millsim_uncertainty millsim_study millsim_run millsim_output millsim_observe
-                      millsim_formulas millsim_setup millsim_calibrate millsim_scene millsim_core
+                      millsim_formulas millsim_setup millsim_conformance millsim_calibrate millsim_scene millsim_core
                       millsim_plugins millsim_stats fmt::fmt GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"
   MILLSIM_BROKEN_PLUGIN_DIR="${MILLSIM_BROKEN_PLUGIN_DIR}"
+  MILLSIM_LAW_TEST_PLUGIN_DIR="${MILLSIM_LAW_TEST_PLUGIN_DIR}"
   MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MILLSIM_CLI="$<TARGET_FILE:millsim>"
   $<$<BOOL:${MILLSIM_WITH_MPI}>:MILLSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}">)
-add_dependencies(millsim_tests millsim millsim_plugin_modules ${MILLSIM_BROKEN_PLUGIN_TARGETS})
+add_dependencies(millsim_tests millsim millsim_plugin_modules ${MILLSIM_BROKEN_PLUGIN_TARGETS}
+                 ${MILLSIM_LAW_TEST_PLUGIN_TARGETS})
 gtest_discover_tests(millsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # The SDK: install, build examples/plugin-template out of tree, run its scene.

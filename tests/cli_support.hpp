@@ -29,8 +29,9 @@ inline CliResult run_shell(const std::string& command) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
-inline CliResult run_millsim(const std::string& args) {
-  return run_shell(std::string(MILLSIM_CLI) + " " + args);
+// `environment`: assignments such as "NAME=value" put before the command.
+inline CliResult run_millsim(const std::string& args, const std::string& environment = "") {
+  return run_shell(environment + " " + std::string(MILLSIM_CLI) + " " + args);
 }
 
 inline std::string read_text(const std::filesystem::path& p) {

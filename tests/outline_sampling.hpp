@@ -2,6 +2,7 @@
 // reference for contact distances and normals, and the check of a disc's touches against it.
 #pragma once
 
+#include "conformance/outline_samples.hpp"
 #include "core/liner.hpp"
 #include "core/outline.hpp"
 #include "test_support.hpp"
@@ -21,12 +22,6 @@
 namespace millsim::test {
 
 inline constexpr double pi = std::numbers::pi;
-
-using Point = std::array<double, 2>;
-
-inline Point rotate(Point p, double a) {
-  return {std::cos(a) * p[0] - std::sin(a) * p[1], std::sin(a) * p[0] + std::cos(a) * p[1]};
-}
 
 // A densely sampled outline with a coarse grid for nearest-point queries.
 class SampledOutline {

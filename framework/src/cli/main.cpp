@@ -2,6 +2,7 @@
 #include "cli/calibrate_contact_command.hpp"
 #include "cli/calibrate_mills_command.hpp"
 #include "cli/calibrate_power_command.hpp"
+#include "cli/plugin_test_command.hpp"
 #include "cli/commands.hpp"
 #include "cli/convergence_command.hpp"
 #include "cli/exit_codes.hpp"
@@ -89,6 +90,8 @@ int main(int argc, char** argv) {
   ConvergenceOptions convergence;
   auto* convergence_cmd = add_convergence_command(app, convergence);
 
+  PluginTestOptions plugin_test;
+  auto* plugin_test_cmd = add_plugin_command(app, plugin_test);
   PredictOptions predict;
   auto* predict_cmd = add_predict_command(app, predict);
   ValidateOptions validate;
@@ -108,6 +111,7 @@ int main(int argc, char** argv) {
     if (*convergence_cmd) return convergence_command(convergence);
     if (*formulas_cmd) return formulas_command(formulas_scene, formulas_overrides);
     if (*calibrate_contact_cmd) return calibrate_contact_command(calibrate_contact);
+    if (*plugin_test_cmd) return plugin_test_command(plugin_test);
   } catch (const millsim::SceneError& e) {
     fmt::print(stderr, "millsim: {}\n", e.what());
     return exit_bad_input;
