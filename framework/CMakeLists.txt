@@ -24,6 +24,7 @@ endif()
 # The engine and everything around it, as a library the CLI, tests and benchmarks share.
 add_library(millsim_core STATIC
   src/plugins/plugin_registry.cpp
+  src/plugins/elf_symbols.cpp
   src/plugins/contact_model.cpp
   src/core/liner.cpp
   src/core/outline_check.cpp
@@ -34,12 +35,15 @@ add_library(millsim_core STATIC
   src/core/mill_run.cpp
   src/core/energy_watch.cpp
   src/scene/scene_error.cpp
+  src/scene/resource_limits.cpp
+  src/scene/input_file.cpp
   src/scene/table_reader.cpp
   src/scene/liner_profile.cpp
   src/scene/scene_reader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/standard_scene.cpp
   src/scene/mill_setup.cpp
   src/output/atomic_file.cpp
+  src/output/output_lock.cpp
   src/output/power_figures.cpp
   src/output/power_csv.cpp
   src/output/summary.cpp

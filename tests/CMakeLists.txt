@@ -33,6 +33,8 @@ add_executable(millsim_tests
   test_extreme_cases.cpp
   test_single_contact.cpp
   test_contact_calibration.cpp
+  test_reliability.cpp
+  test_scene_property.cpp
 )
 target_link_libraries(millsim_tests PRIVATE millsim_study millsim_observe GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE

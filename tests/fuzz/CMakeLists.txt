@@ -1,5 +1,8 @@
-# Built only in a clang build with MILLSIM_FUZZ=ON (scripts/fuzz.sh).
-add_executable(fuzz_scene_reader fuzz_scene_reader.cpp)
-target_link_libraries(fuzz_scene_reader PRIVATE millsim_core millsim_warnings)
-target_link_options(fuzz_scene_reader PRIVATE -fsanitize=fuzzer)
-add_dependencies(fuzz_scene_reader linear_spring_dashpot rectangular_lifters)
+# Built only in a clang build with MILLSIM_FUZZ=ON (scripts/fuzz.sh): the scene reader, the
+# liner profile reader and the checkpoint reader.
+foreach(target fuzz_scene_reader fuzz_liner_profile fuzz_checkpoint)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE millsim_core millsim_warnings)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(${target} linear_spring_dashpot rectangular_lifters)
+endforeach()

@@ -1,5 +1,7 @@
 #include "calibrate/single_contact.hpp"
 
+#include "core/engine.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -39,7 +41,7 @@ double NormalForce::operator()(double overlap, double overlap_rate) {
     std::ostringstream why;
     why << "the contact law '" << law_.plugin().name() << "' returned the normal force " << f
         << " N at overlap " << overlap << " m, overlap rate " << overlap_rate << " m/s";
-    throw std::runtime_error(why.str());
+    throw InstabilityError(why.str()); // a blow-up, as in the engine: exit code 3
   }
   return f;
 }

@@ -5,8 +5,10 @@
 #include "calibrate/scene_restitution.hpp"
 #include "calibrate/stiffness_calibration.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/number_checks.hpp"
 #include "core/engine.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "scene/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 #include "study/toml_text.hpp"
@@ -64,13 +66,13 @@ CLI::App* add_calibrate_contact(CLI::App& calibrate, CalibrateContactOptions& o)
       ->capture_default_str();
   cmd->add_option("--impact-velocity", o.impact_velocity,
                   "relative normal velocity at first touch [m/s] (default sqrt(2 g D))")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite);
   auto* overlap = cmd->add_option("--target-overlap", o.target_overlap,
                                   "calibrate the parameter for this largest overlap [m]")
-                      ->check(CLI::PositiveNumber);
+                      ->check(positive_finite);
   auto* time = cmd->add_option("--target-contact-time", o.target_contact_time,
                                "calibrate the parameter for this contact duration [s]")
-                   ->check(CLI::PositiveNumber);
+                   ->check(positive_finite);
   overlap->excludes(time);
   cmd->add_option("--parameter", o.parameter,
                   "law parameter to calibrate, e.g. contact.normal_stiffness (default: "
@@ -116,6 +118,8 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
       values[*index] = fit->value;
     }
     if (e_index) restitution = calibrate_restitution(law, values, *e_index, impact, cvode);
+  } catch (const InstabilityError&) {
+    throw; // exit code 3, as every command's blow-up
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "millsim: {}\n", e.what());
     return exit_bad_input;
@@ -229,7 +233,7 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
     json.insert("explicit_not_run", explicit_problem);
   }
 
-  fs::create_directories(o.output);
+  const OutputLock lock(o.output);
   if (fit) {
     // The scene file as given, with the --set values and the calibrated parameter. The
     // restitution keeps the requested value: the engine realises it at start-up.

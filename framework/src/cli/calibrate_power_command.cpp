@@ -2,9 +2,11 @@
 
 #include "calibrate/power_fit.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/stop_signal.hpp"
 #include "cli/time_step_warning.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "output/summary.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_reader.hpp"
@@ -28,14 +30,15 @@ CLI::App* add_calibrate_power_command(CLI::App& calibrate, CalibratePowerOptions
   cmd->add_option("scene", o.scene, "scene file (TOML)")->required();
   cmd->add_option("--measured-kw", o.measured_kw, "measured mill power [kW]")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite);
   cmd->add_option("--parameter", o.parameter, "the dotted scene key to fit, e.g. contact.friction")
       ->required();
   cmd->add_option("--bounds", o.bounds, "LO,HI: the bracket searched (the power must cross the "
                                         "measured one between them)")
       ->required()
       ->delimiter(',')
-      ->expected(2);
+      ->expected(2)
+      ->check(any_finite);
   cmd->add_option("--set", o.overrides, "override a scene key, e.g. charge.filling=0.5");
   cmd->add_option("-o,--output", o.output,
                   "directory for calibration.json, evaluations.csv, calibrated.toml")
@@ -45,7 +48,7 @@ CLI::App* add_calibrate_power_command(CLI::App& calibrate, CalibratePowerOptions
       ->capture_default_str();
   cmd->add_option("--tolerance-kw", o.tolerance_kw,
                   "power mismatch accepted [kW]; stops sooner when above the runs' interval")
-      ->check(CLI::NonNegativeNumber)
+      ->check(any_finite & CLI::NonNegativeNumber)
       ->capture_default_str();
   return cmd;
 }
@@ -110,7 +113,7 @@ toml::table calibration_table(const CalibratePowerOptions& o, const PowerFit& fi
       {"bounds", toml::array{o.bounds[0], o.bounds[1]}},
       {"value", finite_or_zero(fit.value)},
       {"uncertainty", finite_or_zero(fit.uncertainty)},
-      {"slope_kw_per_unit", fit.slope_kw},
+      {"slope_kw_per_unit", finite_or_zero(fit.slope_kw)},
       {"resolution", finite_or_zero(fit.resolution)},
       {"bracket", toml::array{fit.bracket_lo, fit.bracket_hi}},
       {"evaluations", evaluations},
@@ -157,11 +160,14 @@ int calibrate_power_command(const CalibratePowerOptions& o) {
       return exit_bad_input;
     }
     const MillModel m = build_mill(s);
-    if (x == lo) warn_if_coarse_time_step(s, m);
+    if (x == lo) {
+      warn_if_coarse_time_step(s, m);
+      warn_if_long_run(m.particle_steps * o.max_evaluations);
+    }
   }
 
   const fs::path dir(o.output);
-  fs::create_directories(dir);
+  const OutputLock lock(dir);
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -3,7 +3,10 @@
 #include "calibrate/contact_convergence.hpp"
 #include "calibrate/scene_restitution.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/number_checks.hpp"
+#include "cli/time_step_warning.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "plot/line_plot.hpp"
 #include "scene/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
@@ -15,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numeric>
 
 namespace millsim::cli {
 
@@ -30,7 +34,7 @@ CLI::App* add_convergence_command(CLI::App& app, ConvergenceOptions& o) {
   cmd->add_option("--dt-factors", o.time_step_factors,
                   "time steps as multiples of the scene's run.time_step")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite);
   return cmd;
 }
 
@@ -125,6 +129,9 @@ int convergence_command(const ConvergenceOptions& o) {
   // Bad input fails here, before any run or output.
   const SceneSpec scene = load_scene(o.scene, o.overrides);
   const MillModel model = build_mill(scene);
+  warn_if_long_run(model.particle_steps * std::accumulate(o.time_step_factors.begin(),
+                                                          o.time_step_factors.end(), 0.0,
+                                                          [](double sum, double f) { return sum + 1.0 / f; }));
   const fs::path dir(o.output);
   fmt::print(stderr, "millsim: convergence of {} ({} balls, {} measured revolutions), time "
                      "steps x {}; output in {}\n",
@@ -144,7 +151,7 @@ int convergence_command(const ConvergenceOptions& o) {
   }
   add_single_contact_rows(scene, model, rows);
 
-  fs::create_directories(dir);
+  const OutputLock lock(dir);
   write_file_atomically(dir / "convergence.csv", csv_text(rows));
   write_plot_png(dir / "convergence.png", error_plot(rows));
 

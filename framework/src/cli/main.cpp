@@ -4,12 +4,20 @@
 #include "cli/commands.hpp"
 #include "cli/convergence_command.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/number_checks.hpp"
 #include "plugins/plugin_registry.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_reader.hpp"
 
+#include "core/engine.hpp"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
 
 int main(int argc, char** argv) {
   using namespace millsim::cli;
@@ -27,18 +35,18 @@ int main(int argc, char** argv) {
   run_cmd
       ->add_option("--checkpoint-every", run.checkpoint_every,
                    "revolutions between checkpoints in DIR/checkpoint.bin")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
 
   run_cmd
       ->add_option("--snapshot", run.snapshot_times,
                    "write PNG frames at these simulated times [s], e.g. 4.5,6.2")
       ->delimiter(',')
-      ->check(CLI::NonNegativeNumber);
+      ->check(any_finite & CLI::NonNegativeNumber);
   run_cmd
       ->add_option("--snapshot-every", run.snapshot_every,
                    "write a PNG frame every DT simulated seconds [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite);
   run_cmd->add_option("--colour-by", run.colour_by, "ball colours in the frames")
       ->check(CLI::IsMember({"speed", "size"}))
       ->capture_default_str();
@@ -84,7 +92,25 @@ int main(int argc, char** argv) {
   ConvergenceOptions convergence;
   auto* convergence_cmd = add_convergence_command(app, convergence);
 
-  CLI11_PARSE(app, argc, argv);
+  // A word that is no command is named as such (CLI11 would ask for a subcommand).
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), word) == names.end()) {
+      fmt::print(stderr, "millsim: unknown command '{}'; the commands are {} (millsim --help)\n",
+                 word, fmt::join(names, ", "));
+      return exit_bad_input;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; every other command-line error is bad input.
+    const int code = app.exit(e);
+    return code == 0 ? exit_ok : exit_bad_input;
+  }
   try {
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check_scene, check_overrides);
@@ -101,6 +127,9 @@ int main(int argc, char** argv) {
   } catch (const millsim::PluginError& e) {
     fmt::print(stderr, "millsim: {}\n", e.what());
     return exit_bad_input;
+  } catch (const millsim::InstabilityError& e) {
+    fmt::print(stderr, "millsim: numerical blow-up: {}\n", e.what());
+    return exit_unstable;
   } catch (const std::exception& e) {
     fmt::print(stderr, "millsim: error: {}\n", e.what());
     return exit_failure;

@@ -5,12 +5,15 @@
 #include "cli/time_step_warning.hpp"
 #include "observe/observer_set.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_lock.hpp"
 #include "output/power_csv.hpp"
 #include "output/summary.hpp"
 #include "render/scene_view.hpp"
 #include "render/snapshot_writer.hpp"
 #include "run/checkpoint.hpp"
 #include "run/simulation.hpp"
+#include "scene/input_file.hpp"
+#include "scene/resource_limits.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <fmt/format.h>
@@ -25,11 +28,9 @@ namespace millsim::cli {
 namespace {
 
 std::optional<std::string> read_checkpoint(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(file, ec))) return std::nullopt;
+  return read_input_file(file, "--resume", "checkpoint", resource_limit(Resource::memory));
 }
 
 } // namespace
@@ -39,6 +40,14 @@ int run_command(const RunOptions& options) {
   const SceneSpec scene = load_scene(options.scene, options.overrides);
   const MillModel model = build_mill(scene);
   warn_if_coarse_time_step(scene, model);
+  warn_if_long_run(model.particle_steps);
+  // What the pictures would write is bounded like the rest.
+  const double end_time =
+      scene.settle_time + (scene.settle_revolutions + scene.revolutions) * 60.0 / scene.mill_rpm;
+  const double frames = static_cast<double>(options.snapshot_times.size()) +
+                        (options.snapshot_every > 0.0 ? end_time / options.snapshot_every : 0.0);
+  check_resource(Resource::frames, frames, {"--snapshot-every", 0, 0}, "--snapshot-every",
+                 fmt::format("PNG frames over the run's {:.3g} s", end_time));
 
   const std::filesystem::path dir(options.output);
   const std::filesystem::path checkpoint_file = dir / "checkpoint.bin";
@@ -49,7 +58,7 @@ int run_command(const RunOptions& options) {
       fmt::print(stderr, "millsim: no checkpoint in {}; starting from the beginning\n",
                  dir.string());
   }
-  std::filesystem::create_directories(dir);
+  const OutputLock lock(dir);                    // a second run into the same directory refuses
   std::filesystem::remove(dir / "summary.json"); // never leave a stale result beside new rows
   PowerCsv csv(dir / "power.csv", model.mass_scale);
 

@@ -1,6 +1,8 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/sweep_progress.hpp"
+#include "cli/time_step_warning.hpp"
+#include "output/output_lock.hpp"
 #include "study/axis_series.hpp"
 #include "study/study_cases.hpp"
 #include "study/study_plots.hpp"
@@ -10,7 +12,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
+#include <optional>
 #include <thread>
 
 namespace millsim::cli {
@@ -49,7 +53,21 @@ void print_curves(const StudySpec& study, const std::vector<StudyCase>& cases,
 int sweep_command(const SweepOptions& options) {
   // Every case is validated before anything runs or any file is written.
   const StudySpec study = parse_study_file(options.study);
-  const std::vector<StudyCase> cases = expand_study(study);
+  const double count = study_case_count(study);
+  fmt::print(stderr, "millsim: resolving {:.0f} cases of {}\n", count, options.study);
+  // Building many cases takes a while: say how far it is, about every 2 s.
+  auto last = std::chrono::steady_clock::now();
+  const std::vector<StudyCase> cases = expand_study(study, [&](int built) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::seconds(2)) return;
+    last = now;
+    fmt::print(stderr, "millsim: resolved {} of {:.0f} cases\n", built, count);
+  });
+
+  double particle_steps = 0.0;
+  for (const StudyCase& c : cases)
+    particle_steps += c.model->particle_steps;
+  warn_if_long_run(particle_steps);
 
   std::unique_ptr<Transport> transport =
       launched_by_mpirun() ? make_mpi_transport() : std::make_unique<LocalTransport>();
@@ -61,6 +79,8 @@ int sweep_command(const SweepOptions& options) {
         cases.size(), study.axes.size(), study.mode == StudyMode::grid ? "grid" : "one at a time",
         transport->size(), jobs, options.output);
 
+  std::optional<OutputLock> lock; // rank 0 alone writes files
+  if (root) lock.emplace(options.output);
   SweepProgressLine line(stderr);
   millsim::SweepOptions sweep{options.output, jobs,
                               [&](const SweepProgress& p) { line.update(p); }};

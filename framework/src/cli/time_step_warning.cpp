@@ -16,4 +16,16 @@ bool warn_if_coarse_time_step(const SceneSpec& scene, const MillModel& model) {
   return true;
 }
 
+bool warn_if_long_run(double particle_steps) {
+  constexpr double seconds_per_particle_step = 2e-8; // README, Performance: 17-27 ns
+  const double wall_s = particle_steps * seconds_per_particle_step;
+  if (!(wall_s > 600.0)) return false;
+  fmt::print(stderr,
+             "millsim: warning: about {:.3g} particle-steps (balls x time steps): roughly {:.3g} "
+             "hours of wall time on one core; shorten the run (run.revolutions, run.time_step, "
+             "fewer or larger balls) if that is not meant\n",
+             particle_steps, wall_s / 3600.0);
+  return true;
+}
+
 } // namespace millsim::cli

@@ -10,20 +10,34 @@
 
 namespace millsim {
 
-std::vector<int> ball_counts(const ChargeRecipe& recipe, double mill_area) {
-  const auto& sizes = recipe.sizes;
-  // Number share of class k is proportional to mass_fraction / d^3.
+namespace {
+
+// Number share of each class: proportional to mass_fraction / d^3.
+std::vector<double> number_shares(const std::vector<SizeClass>& sizes) {
   std::vector<double> share(sizes.size());
   for (size_t k = 0; k < sizes.size(); ++k)
     share[k] = sizes[k].mass_fraction / std::pow(sizes[k].diameter, 3);
   const double total_share = std::accumulate(share.begin(), share.end(), 0.0);
+  for (double& s : share)
+    s /= total_share;
+  return share;
+}
+
+} // namespace
+
+double ball_count_exact(const ChargeRecipe& recipe, double mill_area) {
+  const std::vector<double> share = number_shares(recipe.sizes);
   double area_per_ball = 0.0;
-  for (size_t k = 0; k < sizes.size(); ++k) {
-    share[k] /= total_share;
-    area_per_ball += share[k] * std::numbers::pi * 0.25 * sizes[k].diameter * sizes[k].diameter;
-  }
-  const double solid_area = recipe.filling * recipe.packing_2d * mill_area;
-  const int total = std::max(1, static_cast<int>(std::lround(solid_area / area_per_ball)));
+  for (size_t k = 0; k < recipe.sizes.size(); ++k)
+    area_per_ball +=
+        share[k] * std::numbers::pi * 0.25 * recipe.sizes[k].diameter * recipe.sizes[k].diameter;
+  return recipe.filling * recipe.packing_2d * mill_area / area_per_ball;
+}
+
+std::vector<int> ball_counts(const ChargeRecipe& recipe, double mill_area) {
+  const auto& sizes = recipe.sizes;
+  const std::vector<double> share = number_shares(sizes);
+  const int total = std::max(1, static_cast<int>(std::lround(ball_count_exact(recipe, mill_area))));
 
   std::vector<int> counts(sizes.size());
   std::vector<std::pair<double, size_t>> remainders;

@@ -24,6 +24,10 @@ struct ChargeRecipe {
   Inertia inertia;   // disc: m r^2 / 2; sphere: 2 m r^2 / 5
 };
 
+// Number of discs in a slice of cross-section `mill_area` [m^2] before rounding: the discs
+// cover filling x packing_2d of it with the classes' number shares (below).
+double ball_count_exact(const ChargeRecipe& recipe, double mill_area);
+
 // Number of discs of each size class in a slice of cross-section `mill_area` [m^2]: the
 // discs cover filling x packing_2d of it, split by number so that the spheres they stand
 // for have the requested mass fractions (largest remainder rounding).

@@ -537,6 +537,35 @@ void Engine::restore(BinaryReader& in) {
   if (previous_pair_history_.size() != previous_pairs_.size() * pair_batch_.history_width ||
       previous_wall_history_.size() != previous_walls_.size() * wall_batch_.history_width)
     throw std::runtime_error("the checkpoint's contact histories do not fit this contact law");
+  // Plausibility: indices in range, numbers finite, time and step count consistent, every
+  // ball inside the mill.
+  const auto n = static_cast<uint32_t>(balls_.size());
+  for (const BallPair& p : previous_pairs_)
+    if (!(p.i < p.j && p.j < n))
+      throw std::runtime_error("the checkpoint holds a contact between balls that do not exist");
+  const auto features = static_cast<int32_t>(liner_ ? 2 * liner_->primitives().size() : 0);
+  for (const WallContact& w : previous_walls_)
+    if (w.ball >= n || w.feature < 0 || w.feature >= features)
+      throw std::runtime_error("the checkpoint holds a liner contact that does not exist");
+  for (const double h : previous_pair_history_)
+    if (!std::isfinite(h)) throw std::runtime_error("the checkpoint holds a non-finite history");
+  for (const double h : previous_wall_history_)
+    if (!std::isfinite(h)) throw std::runtime_error("the checkpoint holds a non-finite history");
+  for (const auto* a : {&fx_, &fy_, &torque_})
+    if (!a->allFinite()) throw std::runtime_error("the checkpoint holds non-finite forces");
+  const double expected_time = static_cast<double>(steps_) * dt_;
+  if (!std::isfinite(time_) ||
+      !(std::abs(time_ - expected_time) <= 1e-6 * expected_time + 0.5 * dt_) ||
+      !std::isfinite(mill_angle_) || !std::isfinite(mill_omega_) ||
+      !std::isfinite(max_overlap_ratio_))
+    throw std::runtime_error("the checkpoint's time, step count or mill angle is implausible");
+  for (const auto& by_mode : ledger_.dissipated)
+    for (const double w : by_mode)
+      if (!std::isfinite(w)) throw std::runtime_error("the checkpoint holds a non-finite energy");
+  if (!std::isfinite(ledger_.liner_work))
+    throw std::runtime_error("the checkpoint holds a non-finite energy");
+  if (std::string why = instability(); !why.empty())
+    throw std::runtime_error("the checkpoint's state is not a valid one: " + why);
   x_at_build_.resize(0); // the neighbour list is rebuilt from the restored positions
 }
 

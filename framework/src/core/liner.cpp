@@ -155,6 +155,16 @@ Liner::Liner(std::vector<millsim_primitive> outline, double reach)
     : primitives_(std::move(outline)) {
   const size_t n = primitives_.size();
   if (n < 2) throw std::invalid_argument("the liner outline needs at least two primitives");
+  // Every check below must fail on NaN, so that a non-finite outline can never pass.
+  for (size_t k = 0; k < n; ++k) {
+    const auto& p = primitives_[k];
+    const double values[] = {
+        p.x0, p.y0, p.x1, p.y1, is_arc(p) ? p.cx : 0.0, is_arc(p) ? p.cy : 0.0};
+    for (const double v : values)
+      if (!std::isfinite(v))
+        throw std::invalid_argument("primitive " + std::to_string(k) +
+                                    " has a non-finite coordinate");
+  }
   double scale = 0.0;
   for (const auto& p : primitives_)
     scale = std::max({scale, std::hypot(p.x0, p.y0), std::hypot(p.x1, p.y1)});
@@ -166,12 +176,13 @@ Liner::Liner(std::vector<millsim_primitive> outline, double reach)
       throw std::invalid_argument("primitive " + std::to_string(k) + " has an unknown type");
     if (p.surface != MILLSIM_SURFACE_SHELL && p.surface != MILLSIM_SURFACE_LIFTER)
       throw std::invalid_argument("primitive " + std::to_string(k) + " has an unknown surface");
-    if (primitive_length(p) <= tolerance)
+    if (!(primitive_length(p) > tolerance))
       throw std::invalid_argument("primitive " + std::to_string(k) + " has zero length");
-    if (is_arc(p) && std::abs(std::hypot(p.x1 - p.cx, p.y1 - p.cy) - arc_radius(p)) > 1e-7 * scale)
+    if (is_arc(p) &&
+        !(std::abs(std::hypot(p.x1 - p.cx, p.y1 - p.cy) - arc_radius(p)) <= 1e-7 * scale))
       throw std::invalid_argument("arc " + std::to_string(k) +
                                   ": its end points are not equally far from its centre");
-    if (std::hypot(next.x0 - p.x1, next.y0 - p.y1) > tolerance)
+    if (!(std::hypot(next.x0 - p.x1, next.y0 - p.y1) <= tolerance))
       throw std::invalid_argument("the outline is not closed: primitive " + std::to_string(k) +
                                   " ends where primitive " + std::to_string((k + 1) % n) +
                                   " does not start");

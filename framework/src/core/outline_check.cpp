@@ -129,33 +129,94 @@ void meetings(const Piece& p, const Piece& q, double tol, std::vector<Point>& ou
   }
 }
 
+// Whether pieces i < j cross, touch or overlap anywhere but at a vertex they share.
+bool pieces_meet(const std::vector<Piece>& pieces, int i, int j, double tolerance,
+                 std::vector<Point>& points) {
+  const int n = static_cast<int>(pieces.size());
+  points.clear();
+  bool overlap = false;
+  meetings(pieces[i], pieces[j], tolerance, points, overlap);
+  if (overlap) return true;
+  // Neighbours meet at their shared vertex (both ends when the outline has two pieces).
+  std::vector<Point> shared;
+  if (j == i + 1) shared.push_back(pieces[j].a);
+  if (i == 0 && j == n - 1) shared.push_back(pieces[i].a);
+  for (const Point& m : points) {
+    const bool at_shared = std::any_of(shared.begin(), shared.end(),
+                                       [&](const Point& v) { return dist(m, v) <= tolerance; });
+    if (!at_shared) return true;
+  }
+  return false;
+}
+
+struct Box {
+  double x0, x1, y0, y1;
+};
+
+// The piece's bounding box: its ends, and for an arc the points of its circle farthest along
+// each axis that lie on it.
+Box box_of(const Piece& p) {
+  Box b{std::min(p.a[0], p.b[0]), std::max(p.a[0], p.b[0]), std::min(p.a[1], p.b[1]),
+        std::max(p.a[1], p.b[1])};
+  if (!p.arc) return b;
+  const Point extremes[] = {{p.c[0] + p.rho, p.c[1]},
+                            {p.c[0] - p.rho, p.c[1]},
+                            {p.c[0], p.c[1] + p.rho},
+                            {p.c[0], p.c[1] - p.rho}};
+  for (const Point& q : extremes) {
+    if (!p.on_arc(q, 0.0)) continue;
+    b = {std::min(b.x0, q[0]), std::max(b.x1, q[0]), std::min(b.y0, q[1]), std::max(b.y1, q[1])};
+  }
+  return b;
+}
+
+bool finite(const millsim_primitive& p) {
+  return std::isfinite(p.x0) && std::isfinite(p.y0) && std::isfinite(p.x1) && std::isfinite(p.y1) &&
+         (p.type == MILLSIM_SEGMENT || (std::isfinite(p.cx) && std::isfinite(p.cy)));
+}
+
 } // namespace
 
 std::optional<std::pair<int, int>> first_crossing(const std::vector<millsim_primitive>& outline,
                                                   double tolerance) {
   const int n = static_cast<int>(outline.size());
+  // A piece with a non-finite number crosses everything: no check may pass on NaN.
+  for (int i = 0; i < n; ++i)
+    if (!finite(outline[i])) return std::pair{std::min(i, (i + 1) % n), std::max(i, (i + 1) % n)};
   std::vector<Piece> pieces;
   pieces.reserve(outline.size());
   for (const auto& p : outline)
     pieces.emplace_back(p);
-  std::vector<Point> points;
+  // Sweep along x: only pieces whose boxes (grown by the tolerance) overlap can meet. The
+  // pieces sorted by their left edge, each is tested against those that start before its
+  // right edge ends: O(n log n + k) for k pairs overlapping in x, a few per piece for an
+  // outline round an axis. The first crossing pair by index is kept, as a double loop would
+  // find it.
+  std::vector<Box> boxes;
+  boxes.reserve(pieces.size());
+  for (const Piece& p : pieces) {
+    const Box b = box_of(p);
+    boxes.push_back({b.x0 - tolerance, b.x1 + tolerance, b.y0 - tolerance, b.y1 + tolerance});
+  }
+  std::vector<int> order(n);
   for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      points.clear();
-      bool overlap = false;
-      meetings(pieces[i], pieces[j], tolerance, points, overlap);
-      if (overlap) return std::pair{i, j};
-      // Neighbours meet at their shared vertex (both ends when the outline has two pieces).
-      std::vector<Point> shared;
-      if (j == i + 1) shared.push_back(pieces[j].a);
-      if (i == 0 && j == n - 1) shared.push_back(pieces[i].a);
-      for (const Point& m : points) {
-        const bool at_shared = std::any_of(shared.begin(), shared.end(),
-                                           [&](const Point& v) { return dist(m, v) <= tolerance; });
-        if (!at_shared) return std::pair{i, j};
-      }
+    order[i] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return boxes[a].x0 < boxes[b].x0 || (boxes[a].x0 == boxes[b].x0 && a < b);
+  });
+  std::optional<std::pair<int, int>> first;
+  std::vector<Point> points;
+  for (int s = 0; s < n; ++s) {
+    const int i = order[s];
+    for (int t = s + 1; t < n && boxes[order[t]].x0 <= boxes[i].x1; ++t) {
+      const int j = order[t];
+      if (boxes[j].y0 > boxes[i].y1 || boxes[i].y0 > boxes[j].y1) continue;
+      const std::pair<int, int> pair{std::min(i, j), std::max(i, j)};
+      if (first && *first < pair) continue;
+      if (pieces_meet(pieces, pair.first, pair.second, tolerance, points)) first = pair;
     }
-  return std::nullopt;
+  }
+  return first;
 }
 
 } // namespace millsim

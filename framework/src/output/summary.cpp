@@ -1,9 +1,12 @@
 #include "output/summary.hpp"
 
+#include "core/engine.hpp"
+
 #include "formulas/scene_formulas.hpp"
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace millsim {
@@ -81,7 +84,34 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
   return summary;
 }
 
+namespace {
+
+// The dotted path of the first non-finite number in `node`; empty when all are finite.
+std::string non_finite_path(const toml::node& node, const std::string& path) {
+  if (const auto* v = node.as_floating_point()) return std::isfinite(v->get()) ? "" : path;
+  if (const auto* t = node.as_table()) {
+    for (auto&& [key, value] : *t) {
+      const std::string p = non_finite_path(
+          value, path.empty() ? std::string(key.str()) : path + "." + std::string(key.str()));
+      if (!p.empty()) return p;
+    }
+  }
+  if (const auto* a = node.as_array()) {
+    for (size_t k = 0; k < a->size(); ++k) {
+      const std::string p = non_finite_path(*a->get(k), path + "[" + std::to_string(k) + "]");
+      if (!p.empty()) return p;
+    }
+  }
+  return {};
+}
+
+} // namespace
+
 std::string summary_json(const toml::table& summary) {
+  // JSON has no infinity or NaN (the formatter would write a string): a non-finite result is
+  // a blow-up, never an output.
+  if (const std::string path = non_finite_path(summary, ""); !path.empty())
+    throw InstabilityError("the result " + path + " is not a finite number");
   std::ostringstream out;
   out << toml::json_formatter{summary} << '\n';
   return out.str();

@@ -1,5 +1,7 @@
 #include "plugins/plugin_registry.hpp"
 
+#include "plugins/elf_symbols.hpp"
+
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
@@ -126,6 +128,14 @@ PluginHandle PluginRegistry::open(const fs::path& file) {
   const fs::path canonical = fs::weakly_canonical(file);
   for (const auto& p : loaded_)
     if (p->path() == canonical) return p;
+  // Read before loading: loading runs the file's constructors, which a library that is no
+  // plugin must not get to do.
+  if (!elf_exports(canonical, MILLSIM_MANIFEST_SYMBOL)) {
+    throw PluginError(canonical.string() + ": exports no " + MILLSIM_MANIFEST_SYMBOL +
+                      "() (read without loading it) and is not a millsim plugin; end the "
+                      "plugin's source with MILLSIM_CONTACT_LAW(...) or MILLSIM_GEOMETRY(...) "
+                      "from millsim/sdk.hpp");
+  }
   auto library = std::make_shared<boost::dll::shared_library>();
   try {
     library->load(canonical.string(), boost::dll::load_mode::rtld_now);
@@ -151,7 +161,11 @@ PluginHandle PluginRegistry::load(std::string_view name, int32_t kind) {
   for (const auto& dir : search_path_) {
     const fs::path file = dir / (std::string(name) + plugin_suffix);
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) continue;
+    const fs::file_status status = fs::status(file, ec);
+    if (!fs::exists(status)) continue;
+    if (!fs::is_regular_file(status)) // refused, as a bad file is: never passed over silently
+      throw PluginError(file.string() + ": is not a regular file; a plugin is a shared library "
+                                        "NAME.so");
     PluginHandle plugin = open(file);
     if (plugin->kind() != kind) {
       throw PluginError(plugin->path().string() + ": '" + std::string(name) + "' is a " +
@@ -174,10 +188,19 @@ std::vector<PluginHandle> PluginRegistry::discover(std::vector<std::string>& pro
   std::map<std::string, fs::path> names; // registered name -> the file that won it
   for (const auto& dir : search_path_) {
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) continue;
+    if (!fs::is_directory(dir, ec)) {
+      problems.push_back(dir.string() + ": on the plugin search path but not a directory");
+      continue;
+    }
     std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(dir, ec))
-      if (entry.path().extension() == plugin_suffix) files.push_back(entry.path());
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (entry.path().extension() != plugin_suffix) continue;
+      if (!fs::is_regular_file(entry.status(ec)))
+        problems.push_back(entry.path().string() + ": is not a regular file; a plugin is a "
+                                                   "shared library NAME.so");
+      else
+        files.push_back(entry.path());
+    }
     std::sort(files.begin(), files.end());
     for (const auto& file : files) {
       if (const auto it = names.find(file.stem().string()); it != names.end()) {

@@ -2,12 +2,48 @@
 
 #include "core/binary_io.hpp"
 
+#include <cmath>
+#include <cstring>
+#include <string>
+
 namespace millsim {
 
 namespace {
 
 constexpr std::string_view magic = "millsim checkpoint";
-constexpr uint32_t format_version = 2; // 2: revolutions in parts
+// 2: revolutions in parts; 3: a checksum at the end, the contents checked for plausibility
+constexpr uint32_t format_version = 3;
+constexpr size_t checksum_size = sizeof(uint64_t);
+
+bool finite(const EnergyLedger& e) {
+  for (const auto& by_mode : e.dissipated)
+    for (const double w : by_mode)
+      if (!std::isfinite(w)) return false;
+  return std::isfinite(e.liner_work);
+}
+
+// The run protocol's state must fit the engine's: revolutions numbered 1, 2, ... in time
+// order, all before the engine's time, and finite energies.
+void check_plausible(const RunState& state, const Engine& engine) {
+  const double now = engine.time();
+  double previous_end = 0.0;
+  for (size_t k = 0; k < state.revolutions.size(); ++k) {
+    const RevolutionRecord& r = state.revolutions[k];
+    if (r.index != static_cast<int>(k) + 1 || !(r.t_begin >= previous_end) ||
+        !(r.t_end > r.t_begin) || !(r.t_end <= now) || !finite(r.energy) ||
+        !std::isfinite(r.max_overlap_ratio))
+      throw CheckpointError("holds an implausible record of revolution " + std::to_string(k + 1));
+    for (const RevolutionPart& p : r.parts)
+      if (!std::isfinite(p.dissipated) || !std::isfinite(p.liner_work) || !(p.duration >= 0.0))
+        throw CheckpointError("holds an implausible part of revolution " + std::to_string(k + 1));
+    previous_end = r.t_end;
+  }
+  if (!(state.revolution_start_time >= 0.0) || !(state.revolution_start_time <= now) ||
+      !(state.part_start_time >= 0.0) || !(state.part_start_time <= now) ||
+      !finite(state.revolution_start_ledger) || !finite(state.part_start_ledger) ||
+      !(state.overlap_ratio >= 0.0) || !std::isfinite(state.overlap_ratio))
+    throw CheckpointError("holds an implausible state of the revolution in progress");
+}
 
 } // namespace
 
@@ -28,7 +64,10 @@ std::string encode_checkpoint(const Engine& engine, const RunState& state,
   out.put(state.part_start_ledger);
   out.put(state.part_start_time);
   engine.save(out);
-  return out.bytes();
+  std::string bytes = out.bytes();
+  const uint64_t checksum = fnv1a_64(bytes);
+  bytes.append(reinterpret_cast<const char*>(&checksum), checksum_size);
+  return bytes;
 }
 
 double decode_checkpoint(std::string_view bytes, std::string_view scene_text, Engine& engine,
@@ -36,8 +75,19 @@ double decode_checkpoint(std::string_view bytes, std::string_view scene_text, En
   try {
     BinaryReader in(bytes);
     if (in.get_string() != magic) throw CheckpointError("not a millsim checkpoint");
-    if (in.get<uint32_t>() != format_version)
-      throw CheckpointError("written in another checkpoint format");
+    if (const auto version = in.get<uint32_t>(); version != format_version)
+      throw CheckpointError("written in checkpoint format " + std::to_string(version) +
+                            " (by another millsim version); this millsim reads format " +
+                            std::to_string(format_version) + " only: rerun without --resume");
+    uint64_t stored = 0;
+    if (bytes.size() < checksum_size) throw CheckpointError("the checkpoint is truncated");
+    std::memcpy(&stored, bytes.data() + bytes.size() - checksum_size, checksum_size);
+    if (stored != fnv1a_64(bytes.substr(0, bytes.size() - checksum_size)))
+      throw CheckpointError("is damaged: its checksum does not match its contents (a partial "
+                            "copy or a changed byte); rerun without --resume");
+    in = BinaryReader(bytes.substr(0, bytes.size() - checksum_size));
+    in.get_string();
+    in.get<uint32_t>();
     if (const std::string version = in.get_string(); version != MILLSIM_VERSION)
       throw CheckpointError("written by millsim " + version + ", this is millsim " +
                             MILLSIM_VERSION + "; rerun without --resume");
@@ -57,6 +107,9 @@ double decode_checkpoint(std::string_view bytes, std::string_view scene_text, En
       throw CheckpointError("holds a revolution part count out of range");
     engine.restore(in);
     if (!in.at_end()) throw CheckpointError("has trailing data");
+    if (!(wall_s >= 0.0) || !std::isfinite(wall_s))
+      throw CheckpointError("holds an implausible wall time");
+    check_plausible(state, engine);
     return wall_s;
   } catch (const CheckpointError&) {
     throw;

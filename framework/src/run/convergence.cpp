@@ -1,5 +1,8 @@
 #include "run/convergence.hpp"
 
+#include <optional>
+#include <utility>
+
 #include "output/power_figures.hpp"
 #include "run/simulation.hpp"
 #include "scene/mill_setup.hpp"
@@ -68,7 +71,14 @@ std::vector<ConvergenceRow> mill_convergence(const std::optional<std::string>& s
   std::vector<double> factors = options.time_step_factors;
   std::sort(factors.begin(), factors.end(), std::greater<>()); // coarsest first
   const double base_step = load_scene(scene_file, overrides).time_step;
-  std::vector<StepRun> runs;
+  // Every step's scene is validated and built before the first run, so that a step that
+  // cannot run (too long a run, say) is refused at once, not after the others.
+  struct Planned {
+    double dt;
+    std::string note;
+    std::optional<std::pair<SceneSpec, MillModel>> run; // empty: skipped
+  };
+  std::vector<Planned> plan;
   for (const double f : factors) {
     std::vector<std::string> o = overrides;
     const double dt = f * base_step;
@@ -76,15 +86,22 @@ std::vector<ConvergenceRow> mill_convergence(const std::optional<std::string>& s
     const SceneSpec s = load_scene(scene_file, o);
     const TimeStepAdvice advice = time_step_advice(s);
     if (dt >= advice.critical) {
-      if (notice)
-        notice(dt, fmt::format("skipped: at or above the critical step {:.3g} s", advice.critical));
+      plan.push_back(
+          {dt,
+           fmt::format("skipped: at or above the critical step {:.3g} s", advice.critical),
+           {}});
       continue;
     }
-    if (notice)
-      notice(dt, dt > advice.recommended
-                     ? fmt::format("above the recommended {:.3g} s", advice.recommended)
-                     : std::string());
-    runs.push_back(run_at(s, build_mill(s)));
+    plan.push_back({dt,
+                    dt > advice.recommended
+                        ? fmt::format("above the recommended {:.3g} s", advice.recommended)
+                        : std::string(),
+                    std::pair{s, build_mill(s)}});
+  }
+  std::vector<StepRun> runs;
+  for (const Planned& p : plan) {
+    if (notice) notice(p.dt, p.note);
+    if (p.run) runs.push_back(run_at(p.run->first, p.run->second));
   }
   std::vector<ConvergenceRow> rows;
   if (runs.empty()) return rows;

@@ -2,6 +2,8 @@
 
 #include "core/liner.hpp"
 #include "core/outline_check.hpp"
+#include "scene/input_file.hpp"
+#include "scene/resource_limits.hpp"
 #include "scene/scene_error.hpp"
 
 #include <fmt/format.h>
@@ -41,9 +43,8 @@ std::vector<std::string> fields_of(const std::string& line) {
   return fields;
 }
 
-std::vector<Row> read_rows(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw SceneError({file.string(), 0, 0}, key, "cannot open the liner profile");
+std::vector<Row> read_rows(std::string_view text_in, const std::filesystem::path& file) {
+  std::istringstream in{std::string(text_in)};
   std::vector<Row> rows;
   std::string text;
   for (int line = 1; std::getline(in, text); ++line) {
@@ -72,8 +73,13 @@ std::vector<Row> read_rows(const std::filesystem::path& file) {
   return rows;
 }
 
+// Arc radii beyond this many shell radii are refused: such an arc is straight to within
+// rounding, and its centre (far out, from differences of huge numbers) would not be finite.
+constexpr double max_arc_radius_ratio = 1e6;
+
 // The piece from row a to row b.
-millsim_primitive piece(const std::filesystem::path& file, const Row& a, const Row& b) {
+millsim_primitive piece(const std::filesystem::path& file, const Row& a, const Row& b,
+                        double shell_radius) {
   const SourcePlace at{file.string(), a.line, 0};
   const double dx = b.x - a.x, dy = b.y - a.y, chord = std::hypot(dx, dy);
   if (chord == 0.0)
@@ -83,6 +89,11 @@ millsim_primitive piece(const std::filesystem::path& file, const Row& a, const R
                                  b.line));
   if (a.radius == 0.0) return {MILLSIM_SEGMENT, a.surface, a.x, a.y, b.x, b.y, 0.0, 0.0};
   const double rho = std::abs(a.radius);
+  if (!(rho <= max_arc_radius_ratio * shell_radius))
+    throw SceneError(at, key,
+                     fmt::format("arc radius {} m is more than {:g} shell radii; give radius 0 "
+                                 "for a straight piece",
+                                 rho, max_arc_radius_ratio));
   if (rho < 0.5 * chord * (1.0 - 1e-12))
     throw SceneError(at, key,
                      fmt::format("arc radius {} m is less than half the distance {} m to the next "
@@ -94,6 +105,8 @@ millsim_primitive piece(const std::filesystem::path& file, const Row& a, const R
   const double side = a.radius > 0.0 ? 1.0 : -1.0;
   const double cx = 0.5 * (a.x + b.x) - side * off * dy / chord;
   const double cy = 0.5 * (a.y + b.y) + side * off * dx / chord;
+  if (!std::isfinite(cx) || !std::isfinite(cy))
+    throw SceneError(at, key, "the arc's centre is not a finite point; check its radius");
   return {a.radius > 0.0 ? MILLSIM_ARC : MILLSIM_ARC_CW, a.surface, a.x, a.y, b.x, b.y, cx, cy};
 }
 
@@ -118,7 +131,8 @@ double farthest(const millsim_primitive& p) {
   double best = 0.0;
   for (int k = 0; k <= samples_per_piece; ++k) {
     const auto q = point_at(p, static_cast<double>(k) / samples_per_piece);
-    best = std::max(best, std::hypot(q[0], q[1]));
+    const double r = std::hypot(q[0], q[1]);
+    if (std::isnan(r) || r > best) best = r; // a NaN stays: the check against it fails
   }
   return best;
 }
@@ -143,13 +157,20 @@ double turns_round_axis(const std::vector<millsim_primitive>& outline) {
 } // namespace
 
 LinerProfile read_liner_profile(const std::filesystem::path& file, double shell_radius) {
-  const std::vector<Row> rows = read_rows(file);
+  return parse_liner_profile(
+      read_input_file(file, key, "liner profile", resource_limit(Resource::input_bytes)), file,
+      shell_radius);
+}
+
+LinerProfile parse_liner_profile(std::string_view text, const std::filesystem::path& file,
+                                 double shell_radius) {
+  const std::vector<Row> rows = read_rows(text, file);
   LinerProfile profile;
   profile.file = file;
   const size_t n = rows.size();
   for (const Row& row : rows) {
     const double r = std::hypot(row.x, row.y);
-    if (r > shell_radius * (1.0 + 1e-9))
+    if (!(r <= shell_radius * (1.0 + 1e-9)))
       throw SceneError({file.string(), row.line, 0}, key,
                        fmt::format("the point is {:.6f} m from the axis, outside the shell radius "
                                    "{:.6f} m",
@@ -157,10 +178,10 @@ LinerProfile read_liner_profile(const std::filesystem::path& file, double shell_
   }
   for (size_t k = 0; k < n; ++k) {
     const Row& a = rows[k];
-    profile.outline.push_back(piece(file, a, rows[(k + 1) % n]));
+    profile.outline.push_back(piece(file, a, rows[(k + 1) % n], shell_radius));
     profile.lines.push_back(a.line);
     const double out = farthest(profile.outline.back());
-    if (out > shell_radius * (1.0 + 1e-9))
+    if (!(out <= shell_radius * (1.0 + 1e-9)))
       throw SceneError({file.string(), a.line, 0}, key,
                        fmt::format("the piece from this point reaches {:.6f} m from the axis, "
                                    "outside the shell radius {:.6f} m",
@@ -173,11 +194,11 @@ LinerProfile read_liner_profile(const std::filesystem::path& file, double shell_
                                  "piece from line {}",
                                  profile.lines[crossing->first]));
   const double area = Liner(profile.outline, 0.1 * shell_radius).enclosed_area();
-  if (area < 0.0)
+  if (!(area > 0.0))
     throw SceneError(place(0), key,
                      "the outline runs clockwise; list its points counter-clockwise round the "
                      "mill axis");
-  if (std::abs(turns_round_axis(profile.outline) - 1.0) > 1e-6)
+  if (!(std::abs(turns_round_axis(profile.outline) - 1.0) <= 1e-6))
     throw SceneError(place(0), key, "the outline does not go round the mill axis");
   return profile;
 }

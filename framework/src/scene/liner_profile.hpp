@@ -5,6 +5,7 @@
 #include <millsim/plugin_api.h>
 
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 namespace millsim {
@@ -27,5 +28,9 @@ struct LinerProfile {
 // outline is closed, simple (does not cross itself), counter-clockwise, round the axis and
 // inside the shell.
 LinerProfile read_liner_profile(const std::filesystem::path& file, double shell_radius);
+
+// The same for the profile's text, `file` naming it in errors.
+LinerProfile parse_liner_profile(std::string_view text, const std::filesystem::path& file,
+                                 double shell_radius);
 
 } // namespace millsim

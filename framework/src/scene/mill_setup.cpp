@@ -2,6 +2,7 @@
 
 #include "core/outline_check.hpp"
 #include "plugins/contact_model.hpp"
+#include "scene/resource_limits.hpp"
 #include "scene/scene_error.hpp"
 
 #include <fmt/format.h>
@@ -47,6 +48,66 @@ TimeScales checked_time_scales(const SceneSpec& scene, const ContactModel& law, 
   return t;
 }
 
+// Memory a run of the scene needs, estimated from its sizes before anything is allocated
+// [bytes]: per ball its state, neighbour and wall lists with their contact histories and
+// batch buffers (measured below 1 kB a ball on the standard scene); the broad phase's and the
+// placement's cells, one largest ball wide; the observers' bins and cells.
+double memory_estimate(const SceneSpec& scene, double balls) {
+  constexpr double bytes_per_ball = 1024.0, bytes_per_cell = 32.0, bytes_per_bin = 64.0;
+  double d_max = 0.0;
+  for (const auto& s : scene.charge.sizes)
+    d_max = std::max(d_max, s.diameter);
+  const double cells = std::pow(scene.mill_diameter / d_max + 1.0, 2);
+  double bins = 0.0;
+  // The outline is at most a few times the shell's circumference long (lifters add their
+  // faces); the wear map has a bin per wear_bin_length of it.
+  if (scene.output.wear_map)
+    bins += 4.0 * std::numbers::pi * scene.mill_diameter / scene.output.wear_bin_length;
+  if (scene.output.charge_profile)
+    bins += std::pow(scene.mill_diameter / scene.output.profile_cell + 1.0, 2);
+  return balls * bytes_per_ball + cells * bytes_per_cell + bins * bytes_per_bin;
+}
+
+// Refuses, before anything is allocated, a scene whose charge is not a charge (fewer than two
+// balls), whose revolution is too short for the run protocol, or whose memory or run length
+// passes its limit (resource_limits.hpp). Returns the run's particle-steps (balls x steps).
+double check_run_size(const SceneSpec& scene, double mill_area) {
+  const double balls = ball_count_exact(scene.charge, mill_area);
+  if (!(balls >= 1.5))
+    throw SceneError(scene.place("charge.packing_2d"), "charge.filling",
+                     fmt::format("filling x packing_2d of the mill's cross-section holds {:.3g} "
+                                 "balls; a charge needs at least two: raise charge.filling or "
+                                 "charge.packing_2d, or use smaller balls",
+                                 balls));
+  const std::string speed_key = scene.rpm_given ? "mill.rpm" : "mill.critical_speed_fraction";
+  const double revolution_steps = 60.0 / scene.mill_rpm / scene.time_step;
+  if (!(revolution_steps >= parts_per_revolution))
+    throw SceneError(scene.place(speed_key), speed_key,
+                     fmt::format("at {:.6g} rpm a revolution takes {:.3g} time steps of {:.3g} s; "
+                                 "the run protocol needs at least {}: lower the speed or the "
+                                 "time step",
+                                 scene.mill_rpm, revolution_steps, scene.time_step,
+                                 parts_per_revolution));
+  check_resource(Resource::memory, memory_estimate(scene, balls), scene.place("charge.sizes"),
+                 "charge.sizes",
+                 fmt::format("a {:.3g} m mill of {:.3g} balls", scene.mill_diameter, balls));
+  const double steps = scene.settle_time / scene.time_step +
+                       (scene.settle_revolutions + scene.revolutions) * revolution_steps;
+  check_resource(Resource::particle_steps, balls * steps, scene.place("run.time_step"),
+                 "run.time_step",
+                 fmt::format("the run ({:.3g} time steps of {:.3g} s for {:.3g} balls)", steps,
+                             scene.time_step, balls));
+  if (scene.output.vtk_every > 0.0) {
+    const double end_time = scene.settle_time + (scene.settle_revolutions + scene.revolutions) *
+                                                    60.0 / scene.mill_rpm;
+    check_resource(Resource::frames, end_time / scene.output.vtk_every,
+                   scene.place("output.vtk_every"), "output.vtk_every",
+                   fmt::format("VTK frames every {:.3g} s over {:.3g} s", scene.output.vtk_every,
+                               end_time));
+  }
+  return balls * steps;
+}
+
 } // namespace
 
 TimeStepAdvice time_step_advice(const SceneSpec& scene) {
@@ -75,6 +136,9 @@ TimeStepAdvice time_step_advice(const SceneSpec& scene) {
 MillModel build_mill(const SceneSpec& requested) {
   MillModel model;
   SceneSpec scene = requested;
+  const double radius = 0.5 * scene.mill_diameter;
+  const double mill_area = std::numbers::pi * radius * radius;
+  model.particle_steps = check_run_size(scene, mill_area);
   model.restitution = realise_restitution(scene);
   model.time_steps = time_step_advice(scene);
   if (scene.time_step >= model.time_steps.critical) {
@@ -84,7 +148,6 @@ MillModel build_mill(const SceneSpec& requested) {
         << model.time_steps.recommended << " s";
     throw SceneError(scene.place("run.time_step"), "run.time_step", msg.str());
   }
-  const double radius = 0.5 * scene.mill_diameter;
   const std::string liner_name = scene.liner_profile
                                      ? "the profile " + scene.liner_profile->file.string()
                                      : std::string(scene.liner.plugin->name());
@@ -114,7 +177,6 @@ MillModel build_mill(const SceneSpec& requested) {
                      fmt::format("{} built an outline that crosses itself: primitives {} and {}",
                                  liner_name, crossing->first, crossing->second));
   }
-  const double mill_area = std::numbers::pi * radius * radius;
   model.ball_counts = ball_counts(scene.charge, mill_area);
   model.balls = std::accumulate(model.ball_counts.begin(), model.ball_counts.end(), 0);
   try {
@@ -133,6 +195,11 @@ MillModel build_mill(const SceneSpec& requested) {
   model.mill_mass = scene.charge.filling * mill_area * scene.mill_length * scene.charge.density *
                     (1.0 - scene.porosity);
   model.mass_scale = model.mill_mass / model.slice_mass;
+  if (!std::isfinite(model.mass_scale) || !(model.mass_scale > 0.0))
+    throw SceneError(scene.place("mill.length"), "mill.length",
+                     fmt::format("the mill's charge of {:.3g} kg against the slice's {:.3g} kg "
+                                 "gives no finite scale to the whole mill",
+                                 model.mill_mass, model.slice_mass));
   model.schedule = {scene.settle_time, scene.settle_revolutions, scene.revolutions,
                     2.0 * std::numbers::pi * scene.mill_rpm / 60.0, scene.target_ci};
   return model;

@@ -33,6 +33,7 @@ struct MillModel {
   double mass_scale; // mill_mass / slice_mass [1]
   double liner_area; // free cross-section inside the liner [m^2]
   TimeStepAdvice time_steps;
+  double particle_steps = 0.0; // balls x time steps of the whole run, estimated before it
   std::vector<PairRestitution> restitution; // start-up calibration, per pair class
 };
 

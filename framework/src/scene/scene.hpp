@@ -44,6 +44,7 @@ struct SceneSpec {
   double mill_length;             // [m]
   double mill_rpm;                // [rev/min]
   double critical_speed_fraction; // [1]
+  bool rpm_given = false;         // the scene gave mill.rpm, not the fraction
 
   PluginChoice liner; // the geometry plugin; empty when liner.geometry = "profile"
   std::optional<LinerProfile> liner_profile; // liner.geometry = "profile": read from liner.file

@@ -1,10 +1,16 @@
 #include "scene/scene_reader.hpp"
 
+#include "scene/input_file.hpp"
 #include "scene/liner_profile.hpp"
+#include "scene/resource_limits.hpp"
 #include "scene/table_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <numeric>
 #include <sstream>
@@ -15,7 +21,12 @@ namespace millsim {
 
 namespace {
 
-constexpr double standard_gravity = 9.81; // [m/s^2]
+constexpr double standard_gravity = 9.81;    // [m/s^2]
+constexpr double max_mill_diameter = 1000.0; // [m]
+constexpr double max_mill_length = 1000.0;   // [m]
+constexpr double max_speed_fraction = 3.0;   // of the critical speed [1]
+constexpr double max_density = 1e5;          // [kg/m^3]
+constexpr double min_ball_diameter = 1e-5;   // [m]
 const std::vector<std::string> known_tables = {"mill", "liner",   "charge", "contact",
                                                "run",  "plugins", "output"};
 
@@ -117,8 +128,9 @@ std::vector<SizeClass> read_sizes(TableReader& charge) {
       throw SceneError(where, key, shape);
     const double d = *(*pair)[0].value<double>();
     const double f = *(*pair)[1].value<double>();
-    if (!(d > 0.0) || !std::isfinite(d))
-      throw SceneError(where, key, "a ball diameter must be > 0 [m]");
+    if (!(d >= min_ball_diameter) || !std::isfinite(d))
+      throw SceneError(where, key,
+                       fmt::format("a ball diameter must be >= {:g} [m]", min_ball_diameter));
     if (!(f > 0.0) || !(f <= 1.0))
       throw SceneError(where, key, "a mass fraction must be > 0 and <= 1");
     sizes.push_back({d, f});
@@ -149,8 +161,20 @@ std::vector<fs::path> read_plugin_paths(const toml::table* table, const std::str
     for (const toml::node& item : *list) {
       if (!item.is_string())
         throw SceneError(place_of(item, source), "plugins.paths", "expected an array of strings");
+      // A scene's plugin paths are code the scene makes millsim run: a shared installation
+      // may forbid them.
+      if (const char* forbid = std::getenv("MILLSIM_NO_SCENE_PLUGINS"); forbid && *forbid &&
+                                                                       std::string(forbid) != "0")
+        throw SceneError(place_of(item, source), "plugins.paths",
+                         "this installation forbids plugin paths in scenes "
+                         "(MILLSIM_NO_SCENE_PLUGINS is set); install the plugin in a directory "
+                         "on MILLSIM_PLUGIN_PATH instead");
       fs::path p(*item.value<std::string>());
       if (p.is_relative()) p = base_dir / p;
+      if (std::error_code ec; !fs::is_directory(p, ec))
+        throw SceneError(place_of(item, source), "plugins.paths",
+                         "the plugin directory " + p.lexically_normal().string() +
+                             " does not exist or is not a directory");
       paths.push_back(p.lexically_normal());
       out.push_back(paths.back().string());
     }
@@ -191,11 +215,9 @@ toml::table parse_scene_text(std::string_view text, const std::string& source) {
 }
 
 toml::table parse_scene_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError({file.string(), 0, 0}, "", "cannot open the scene file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scene_text(text.str(), file.string());
+  return parse_scene_text(
+      read_input_file(file, "", "scene file", resource_limit(Resource::input_bytes)),
+      file.string());
 }
 
 void apply_override(toml::table& scene, std::string_view assignment) {
@@ -208,8 +230,22 @@ void apply_override(toml::table& scene, std::string_view assignment) {
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value, where.source); // the value remembers where it came from
-  } catch (const toml::parse_error&) {
-    parsed = toml::parse("v = \"\"\"" + value + "\"\"\"", where.source); // a bare word: a string
+  } catch (const toml::parse_error& e) {
+    // A value that looks like a number but does not parse is not a word (a 400-digit
+    // integer, say): say why instead of taking it for a string.
+    if (!value.empty() && value.find_first_not_of("0123456789+-.eE_") == std::string::npos &&
+        value.find_first_of("0123456789") != std::string::npos)
+      throw SceneError(where, key,
+                       "'" + (value.size() > 40 ? value.substr(0, 40) + "..." : value) +
+                           "' is not a number TOML can hold (" + std::string(e.description()) +
+                           "); integers must fit 64 bits, write large values as floats, e.g. 1e30");
+    try {
+      parsed = toml::parse("v = \"\"\"" + value + "\"\"\"", where.source); // a bare word: a string
+    } catch (const toml::parse_error& bad) {
+      throw SceneError(where, key,
+                       "the value is neither TOML nor a plain word (" +
+                           std::string(bad.description()) + "); is it valid UTF-8?");
+    }
   }
   std::vector<std::string> parts;
   std::stringstream dotted(key);
@@ -244,19 +280,25 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
   PluginRegistry registry(PluginRegistry::standard_search_path(s.plugin_paths));
 
   TableReader mill(sub_table(scene, "mill", source), "mill", source, section("mill"), s.places);
-  s.mill_diameter = mill.number("diameter", std::nullopt, positive, "m");
-  s.mill_length = mill.number("length", std::nullopt, positive, "m");
+  // Upper bounds far beyond any real mill keep every derived figure (masses, energies, the
+  // power of the whole mill) finite.
+  s.mill_diameter =
+      mill.number("diameter", std::nullopt, {0.0, max_mill_diameter, true, false}, "m");
+  s.mill_length = mill.number("length", std::nullopt, {0.0, max_mill_length, true, false}, "m");
   const double critical = critical_speed_rpm(s.mill_diameter);
   if (mill.has("rpm") == mill.has("critical_speed_fraction"))
     throw SceneError(mill.place("rpm"), "mill.rpm",
                      "give exactly one of mill.rpm and mill.critical_speed_fraction");
-  if (mill.has("rpm")) {
-    s.mill_rpm = mill.number("rpm", std::nullopt, positive, "rev/min");
+  s.rpm_given = mill.has("rpm");
+  if (s.rpm_given) {
+    // The same cap as the fraction's: 3 x critical speed.
+    s.mill_rpm = mill.number("rpm", std::nullopt, {0.0, max_speed_fraction * critical, true, false},
+                             "rev/min");
     s.critical_speed_fraction = s.mill_rpm / critical;
     mill.resolve("critical_speed_fraction", s.critical_speed_fraction);
   } else {
-    s.critical_speed_fraction =
-        mill.number("critical_speed_fraction", std::nullopt, {0.0, 3.0, true, false}, "1");
+    s.critical_speed_fraction = mill.number("critical_speed_fraction", std::nullopt,
+                                            {0.0, max_speed_fraction, true, false}, "1");
     s.mill_rpm = s.critical_speed_fraction * critical;
     mill.resolve("rpm", s.mill_rpm);
   }
@@ -282,7 +324,7 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
                      s.places);
   s.charge.filling = charge.number("filling", std::nullopt, {0.0, 0.9, true, false}, "1");
   s.charge.sizes = read_sizes(charge);
-  s.charge.density = charge.number("density", 7850.0, positive, "kg/m^3");
+  s.charge.density = charge.number("density", 7850.0, {0.0, max_density, true, false}, "kg/m^3");
   s.porosity = charge.number("porosity", 0.4, {0.0, 1.0, false, true}, "1");
   s.charge.packing_2d = charge.number("packing_2d", 0.82, {0.0, 0.9069, true, false}, "1");
   s.charge.inertia = charge.text("inertia", "disc", {"disc", "sphere"}) == "disc" ? Inertia::disc
@@ -335,6 +377,14 @@ namespace millsim {
 
 SceneSpec load_scene(const std::optional<std::string>& file,
                      const std::vector<std::string>& overrides) {
+  // A key given twice by --set is refused: silently taking the last would hide a mistake.
+  std::map<std::string, std::string> given;
+  for (const auto& o : overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    if (const auto [it, fresh] = given.emplace(key, o); !fresh)
+      throw SceneError({"--set " + key, 0, 0}, key,
+                       "given twice (" + it->second + " and " + o + "); give each key once");
+  }
   const std::string source = file ? *file : standard_scene_name;
   toml::table doc =
       file ? parse_scene_file(*file) : parse_scene_text(standard_scene_text(), source);

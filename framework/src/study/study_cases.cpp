@@ -1,15 +1,22 @@
 #include "study/study_cases.hpp"
 
+#include "scene/resource_limits.hpp"
 #include "scene/scene_reader.hpp"
 #include "study/toml_text.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace millsim {
 
 namespace {
+
+// Memory a resolved case holds beyond its balls, and per placed ball [bytes] (measured: about
+// 24 kB a case of the standard scene).
+constexpr double bytes_per_case = 32768.0;
+constexpr double bytes_per_placed_ball = 160.0;
 
 uint64_t fnv1a(std::string_view text) {
   uint64_t h = 14695981039346656037ull;
@@ -75,8 +82,24 @@ SceneSpec resolve_case(const StudySpec& study, const std::vector<std::string>& a
 
 } // namespace
 
-std::vector<StudyCase> expand_study(const StudySpec& study) {
+double study_case_count(const StudySpec& study) {
+  double count = study.mode == StudyMode::grid ? 1.0 : 0.0;
+  for (const StudyAxis& axis : study.axes)
+    count = study.mode == StudyMode::grid ? count * static_cast<double>(axis.values.size())
+                                          : count + static_cast<double>(axis.values.size());
+  return count * static_cast<double>(std::max<size_t>(1, study.seeds.size()));
+}
+
+std::vector<StudyCase> expand_study(const StudySpec& study,
+                                    const std::function<void(int)>& progress) {
+  // A case holds its resolved scene, its canonical text and its built mill (the placed balls):
+  // refused up front by the count, then by the running total as the mills are built.
+  const double count = study_case_count(study);
+  const SourcePlace where{study.source, 0, 0};
+  check_resource(Resource::memory, count * bytes_per_case, where, "axis",
+                 fmt::format("a study of {:.3g} cases", count));
   std::vector<StudyCase> cases;
+  double bytes = 0.0;
   const std::vector<int64_t> no_seed{-1};
   const auto& seeds = study.seeds.empty() ? no_seed : study.seeds;
   for (const auto& [index, swept] : combinations(study)) {
@@ -113,7 +136,11 @@ std::vector<StudyCase> expand_study(const StudySpec& study) {
       canonical << c.scene.resolved;
       c.canonical = canonical.str();
       c.id = fmt::format("{:016x}", fnv1a(c.canonical));
+      bytes += bytes_per_case + bytes_per_placed_ball * c.model->balls;
+      check_resource(Resource::memory, bytes, where, "axis",
+                     fmt::format("the study's cases (at case {} of {:.0f})", c.number, count));
       cases.push_back(std::move(c));
+      if (progress) progress(static_cast<int>(cases.size()));
     }
   }
   return cases;

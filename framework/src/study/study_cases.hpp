@@ -6,6 +6,7 @@
 #include "scene/scene.hpp"
 #include "study/study_spec.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,7 +26,14 @@ struct StudyCase {
   std::string id;        // 16 hex digits of a 64-bit FNV-1a hash of `canonical`
 };
 
-// Builds every case and its mill. A bad value is reported at its place in the study file.
-std::vector<StudyCase> expand_study(const StudySpec& study);
+// How many cases the study has (before duplicates are merged), as a double: a grid's count
+// can pass any integer type.
+double study_case_count(const StudySpec& study);
+
+// Builds every case and its mill, calling progress(cases built so far) after each (may be
+// empty). A bad value is reported at its place in the study file; a study whose cases would
+// pass the memory limit (resource_limits.hpp) is refused before they are built.
+std::vector<StudyCase> expand_study(const StudySpec& study,
+                                    const std::function<void(int)>& progress = {});
 
 } // namespace millsim

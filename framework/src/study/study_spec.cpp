@@ -1,8 +1,13 @@
 #include "study/study_spec.hpp"
 
+#include "scene/input_file.hpp"
+#include "scene/resource_limits.hpp"
+
 #include "scene/scene_reader.hpp"
 #include "scene/table_reader.hpp"
 #include "study/toml_text.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <fstream>
@@ -14,6 +19,9 @@ namespace fs = std::filesystem;
 namespace millsim {
 
 namespace {
+
+// What one axis value or seed holds while the study is read [bytes].
+constexpr double bytes_per_value = 128.0;
 
 const std::vector<std::string> study_keys = {"base", "scene", "set", "mode", "seeds", "axis"};
 const std::vector<std::string> axis_keys = {"key", "values", "range", "labels"};
@@ -75,6 +83,9 @@ StudyAxis read_axis(const toml::node& node, size_t index, const std::string& sou
       throw SceneError(steps ? place_of(*steps, source) : where, axis.key,
                        "range.steps must be an integer >= 2");
     const int64_t n = *steps->value<int64_t>();
+    // Each value is kept as text, number and place, and each makes at least one case.
+    check_resource(Resource::memory, static_cast<double>(n) * bytes_per_value,
+                   place_of(*steps, source), axis.key, fmt::format("a range of {} steps", n));
     for (int64_t k = 0; k < n; ++k) {
       // Computed as from + k (to - from) / (n - 1), so the ends are exact.
       const double x =
@@ -104,6 +115,8 @@ std::vector<int64_t> read_seeds(const toml::node& node, const std::string& sourc
   std::vector<int64_t> seeds;
   if (const auto count = node.value_exact<int64_t>()) {
     if (*count < 1) throw SceneError(where, "seeds", "seeds must be >= 1");
+    check_resource(Resource::memory, static_cast<double>(*count) * bytes_per_value, where, "seeds",
+                   fmt::format("{} seeds", *count));
     for (int64_t s = 1; s <= *count; ++s)
       seeds.push_back(s);
     return seeds;
@@ -145,7 +158,7 @@ StudySpec parse_study_text(std::string_view text, const std::string& source, con
       study.base = parse_scene_file(file);
     } catch (const SceneError& e) {
       if (e.where().line > 0) throw; // an error inside the base scene names its own place
-      throw SceneError(place_of(*base, source), "base", "cannot open the scene " + file.string());
+      throw SceneError(place_of(*base, source), "base", e.what());
     }
     study.base_source = file.string();
     study.base_dir = fs::absolute(file).parent_path();
@@ -196,11 +209,9 @@ StudySpec parse_study_text(std::string_view text, const std::string& source, con
 }
 
 StudySpec parse_study_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError({file.string(), 0, 0}, "", "cannot open the study file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_study_text(text.str(), file.string(), fs::absolute(file).parent_path());
+  const std::string text =
+      read_input_file(file, "", "study file", resource_limit(Resource::input_bytes));
+  return parse_study_text(text, file.string(), fs::absolute(file).parent_path());
 }
 
 } // namespace millsim

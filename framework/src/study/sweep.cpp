@@ -24,6 +24,15 @@ std::optional<CaseOutcome> stored_outcome(const fs::path& dir, const StudyCase& 
   auto o = parse_outcome(text.str());
   // The id is a hash: the stored scene itself must match, or the result is someone else's.
   if (!o || o->id != c.id || o->canonical != c.canonical) return std::nullopt;
+  // result.toml holds the summary too: a summary.json cut short or lost (a full disk, a
+  // careless rm) is written again from it.
+  if (o->ok) {
+    const fs::path summary = dir / "cases" / c.id / "summary.json";
+    std::ifstream stored(summary, std::ios::binary);
+    std::stringstream bytes;
+    bytes << stored.rdbuf();
+    if (!stored || bytes.str() != o->summary_json) write_file_atomically(summary, o->summary_json);
+  }
   return o;
 }
 
