@@ -380,7 +380,7 @@ TEST(ReliabilityExitCodes, CommandLineErrorsExitTwoWithAClearMessage) {
       {"run " + s + " --output /dev/null/out", "cannot create the output directory"},
       {"check " + s + " --set run.seed=1 --set run.seed=2", "given twice"},
       {"check " + s + " --set run.seed=" + std::string(400, '9'), "not a number TOML can hold"},
-      {"check " + s + " --set $'liner.geometry=\xff\xfe'", "valid UTF-8"},
+      {"check " + s + " --set \"$(printf 'liner.geometry=\\377\\376')\"", "valid UTF-8"},
       {"check " + s + " --set mill.diameter=1e308", "mill.diameter"},
       {"run " + s + " --snapshot-every 1e-300 --output " + (dir / "frames").string(),
        "MILLSIM_MAX_FRAMES"},
@@ -429,12 +429,10 @@ TEST(ReliabilityPlugins, ALibraryWithoutAManifestIsRefusedBeforeItsCodeRuns) {
   const fs::path dir = fresh_test_dir("rel_not_a_plugin");
   write(dir / "src.cpp", "#include <fstream>\n__attribute__((constructor)) static void mark() "
                          "{ std::ofstream(\"" + (dir / "ran").string() + "\") << 1; }\n");
-  ASSERT_EQ(std::system(("c++ -shared -fPIC -o " + (dir / "plugins" / "sneaky.so").string() + " " +
-                         (dir / "src.cpp").string() + " 2>/dev/null || (mkdir -p " +
-                         (dir / "plugins").string() + " && c++ -shared -fPIC -o " +
-                         (dir / "plugins" / "sneaky.so").string() + " " + (dir / "src.cpp").string() + ")")
-                            .c_str()),
-            0);
+  fs::create_directories(dir / "plugins");
+  const std::string compile = "c++ -shared -fPIC -o " + (dir / "plugins" / "sneaky.so").string() +
+                              " " + (dir / "src.cpp").string();
+  ASSERT_EQ(std::system(compile.c_str()), 0);
   write(dir / "scene.toml", "[plugins]\npaths = [\"plugins\"]\n" +
                                 read_text(small_mill_scene).replace(
                                     read_text(small_mill_scene).find("rectangular_lifters"), 19,
