@@ -398,6 +398,19 @@ TEST(ReliabilityExitCodes, CommandLineErrorsExitTwoWithAClearMessage) {
   EXPECT_EQ(run_millsim("--help").code, 0);
 }
 
+TEST(ReliabilityExitCodes, ANonFiniteForceExitsThreeFromEveryCommand) {
+  const fs::path dir = fresh_test_dir("rel_blow_up");
+  const std::string env =
+      std::string("MILLSIM_PLUGIN_PATH=") + MILLSIM_BROKEN_PLUGIN_DIR + "/nan_forces " + MILLSIM_CLI;
+  const std::string scene = " " + small_mill_scene + " --set contact.law=nan_forces --output ";
+  for (const char* command : {"run", "calibrate contact", "convergence"}) {
+    const auto r = run_millsim("--help >/dev/null; " + env + " " + std::string(command) + scene +
+                               (dir / "out").string());
+    EXPECT_EQ(r.code, 3) << command << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, "numerical blow-up")) << command << ": " << r.output;
+  }
+}
+
 // 11. Plugins: a file that is no plugin is refused without being loaded; scene plugin paths
 // can be forbidden; missing directories and directories named like plugins are visible.
 
