@@ -424,8 +424,9 @@ TEST(ReliabilityPlugins, ScenePluginPathsAreCheckedAndCanBeForbidden) {
   EXPECT_EQ(named_dir.code, 2) << named_dir.output;
   EXPECT_TRUE(contains(named_dir.output, "is not a regular file")) << named_dir.output;
   const auto missing = run_millsim("check " + (dir / "missing_path.toml").string());
-  EXPECT_EQ(missing.code, 2) << missing.output;
-  EXPECT_TRUE(contains(missing.output, "does not exist")) << missing.output;
+  EXPECT_EQ(missing.code, 0) << missing.output;
+  EXPECT_TRUE(contains(missing.output, "warning")) << missing.output;
+  EXPECT_TRUE(contains(missing.output, "nowhere does not exist")) << missing.output;
   const auto forbidden = run_millsim("check " + (dir / "with_paths.toml").string() +
                                      " 2>&1; MILLSIM_NO_SCENE_PLUGINS=1 " + MILLSIM_CLI +
                                      " check " + (dir / "with_paths.toml").string());

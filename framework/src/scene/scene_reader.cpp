@@ -171,10 +171,12 @@ std::vector<fs::path> read_plugin_paths(const toml::table* table, const std::str
                          "on MILLSIM_PLUGIN_PATH instead");
       fs::path p(*item.value<std::string>());
       if (p.is_relative()) p = base_dir / p;
+      // Not refused (a scene may name a build directory that another machine has, and the
+      // plugin path supplies it here), but never passed over silently.
       if (std::error_code ec; !fs::is_directory(p, ec))
-        throw SceneError(place_of(item, source), "plugins.paths",
-                         "the plugin directory " + p.lexically_normal().string() +
-                             " does not exist or is not a directory");
+        fmt::print(stderr, "millsim: warning: {}:{}: plugins.paths: the plugin directory {} "
+                           "does not exist or is not a directory\n",
+                   source, place_of(item, source).line, p.lexically_normal().string());
       paths.push_back(p.lexically_normal());
       out.push_back(paths.back().string());
     }
