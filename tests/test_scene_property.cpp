@@ -4,7 +4,7 @@
 // (MILLSIM_MAX_PARTICLE_STEPS, MILLSIM_MAX_MEMORY) so that what check accepts runs in well
 // under a second: refusing the rest is the limits' job, which this also exercises.
 #include "cli_support.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_reader.hpp"
 

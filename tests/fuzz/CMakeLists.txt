@@ -2,7 +2,9 @@
 # liner profile reader and the checkpoint reader.
 foreach(target fuzz_scene_reader fuzz_liner_profile fuzz_checkpoint)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE millsim_core millsim_warnings)
-  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   add_dependencies(${target} linear_spring_dashpot rectangular_lifters)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+target_link_libraries(fuzz_scene_reader PRIVATE millsim_scene millsim_warnings)
+target_link_libraries(fuzz_liner_profile PRIVATE millsim_scene millsim_warnings)
+target_link_libraries(fuzz_checkpoint PRIVATE millsim_run millsim_warnings)

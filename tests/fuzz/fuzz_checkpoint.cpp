@@ -7,7 +7,7 @@
 #include "core/binary_io.hpp"
 #include "run/checkpoint.hpp"
 #include "run/simulation.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <cstddef>

@@ -7,9 +7,9 @@
 #include "cli/exit_codes.hpp"
 #include "cli/number_checks.hpp"
 #include "core/engine.hpp"
-#include "output/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "output/output_lock.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 #include "study/toml_text.hpp"
 

@@ -5,7 +5,7 @@
 #include "cli/number_checks.hpp"
 #include "cli/stop_signal.hpp"
 #include "cli/time_step_warning.hpp"
-#include "output/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "output/output_lock.hpp"
 #include "output/summary.hpp"
 #include "run/simulation.hpp"

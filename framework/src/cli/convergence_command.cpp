@@ -5,10 +5,10 @@
 #include "cli/exit_codes.hpp"
 #include "cli/number_checks.hpp"
 #include "cli/time_step_warning.hpp"
-#include "output/atomic_file.hpp"
+#include "draw/line_plot.hpp"
+#include "io/atomic_file.hpp"
 #include "output/output_lock.hpp"
-#include "plot/line_plot.hpp"
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
 #include "study/toml_text.hpp"
 

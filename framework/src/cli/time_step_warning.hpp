@@ -3,7 +3,7 @@
 // critical one is refused by build_mill), and a run that will take long.
 #pragma once
 
-#include "scene/mill_setup.hpp"
+#include "setup/mill_setup.hpp"
 
 namespace millsim::cli {
 

@@ -27,8 +27,11 @@ constexpr double max_mill_length = 1000.0;   // [m]
 constexpr double max_speed_fraction = 3.0;   // of the critical speed [1]
 constexpr double max_density = 1e5;          // [kg/m^3]
 constexpr double min_ball_diameter = 1e-5;   // [m]
-const std::vector<std::string> known_tables = {"mill", "liner",   "charge", "contact",
-                                               "run",  "plugins", "output"};
+// [uncertain] and [validation] are read by millsim predict and validate (the uncertainty
+// room): every other command runs the nominal scene.
+const std::vector<std::string> known_tables = {"mill",   "liner",     "charge",    "contact",
+                                               "run",    "plugins",   "output",    "uncertain",
+                                               "validation"};
 
 const toml::table* sub_table(const toml::table& scene, std::string_view name,
                              const std::string& source) {
