@@ -50,7 +50,8 @@ TimeScales checked_time_scales(const SceneSpec& scene, const ContactModel& law, 
 
 // Memory a run of the scene needs, estimated from its sizes before anything is allocated
 // [bytes]: per ball its state, neighbour and wall lists with their contact histories and
-// batch buffers (measured below 1 kB a ball on the standard scene); the broad phase's and the
+// batch buffers (an upper estimate from the arrays' sizes: about 60 doubles and 40 indices a
+// ball with the rows of its half dozen neighbours, not a measurement); the broad phase's and the
 // placement's cells, one largest ball wide; the observers' bins and cells.
 double memory_estimate(const SceneSpec& scene, double balls) {
   constexpr double bytes_per_ball = 1024.0, bytes_per_cell = 32.0, bytes_per_bin = 64.0;

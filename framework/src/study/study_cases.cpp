@@ -13,8 +13,8 @@ namespace millsim {
 
 namespace {
 
-// Memory a resolved case holds beyond its balls, and per placed ball [bytes] (measured: about
-// 24 kB a case of the standard scene).
+// Memory a resolved case holds beyond its balls, and per placed ball [bytes]: above the
+// growth reported for a study of 100 000 small cases (2.4 GB in a minute, 24 kB a case).
 constexpr double bytes_per_case = 32768.0;
 constexpr double bytes_per_placed_ball = 160.0;
 
