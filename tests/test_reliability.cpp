@@ -2,17 +2,17 @@
 // feeds the input that broke millsim before and asserts how it is answered now.
 #include "cli_support.hpp"
 #include "core/binary_io.hpp"
+#include "core/engine.hpp"
 #include "core/liner.hpp"
 #include "core/outline_check.hpp"
-#include "core/engine.hpp"
 #include "io/atomic_file.hpp"
 #include "output/output_lock.hpp"
 #include "output/summary.hpp"
 #include "run/checkpoint.hpp"
 #include "scene/liner_profile.hpp"
-#include "setup/mill_setup.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_reader.hpp"
+#include "setup/mill_setup.hpp"
 #include "study/case_pool.hpp"
 
 #include <gtest/gtest.h>
@@ -400,8 +400,8 @@ TEST(ReliabilityExitCodes, CommandLineErrorsExitTwoWithAClearMessage) {
 
 TEST(ReliabilityExitCodes, ANonFiniteForceExitsThreeFromEveryCommand) {
   const fs::path dir = fresh_test_dir("rel_blow_up");
-  const std::string env =
-      std::string("MILLSIM_PLUGIN_PATH=") + MILLSIM_BROKEN_PLUGIN_DIR + "/nan_forces " + MILLSIM_CLI;
+  const std::string env = std::string("MILLSIM_PLUGIN_PATH=") + MILLSIM_BROKEN_PLUGIN_DIR +
+                          "/nan_forces " + MILLSIM_CLI;
   const std::string scene = " " + small_mill_scene + " --set contact.law=nan_forces --output ";
   for (const char* command : {"run", "calibrate contact", "convergence"}) {
     const auto r = run_millsim("--help >/dev/null; " + env + " " + std::string(command) + scene +
@@ -432,8 +432,9 @@ TEST(ReliabilityPlugins, ScenePluginPathsAreCheckedAndCanBeForbidden) {
                                      " check " + (dir / "with_paths.toml").string());
   EXPECT_EQ(forbidden.code, 2) << forbidden.output;
   EXPECT_TRUE(contains(forbidden.output, "MILLSIM_NO_SCENE_PLUGINS")) << forbidden.output;
-  const auto listed = run_millsim("plugins 2>&1; MILLSIM_PLUGIN_PATH=" + (dir / "nowhere").string() +
-                                  " " + MILLSIM_CLI + " plugins");
+  const auto listed =
+      run_millsim("plugins 2>&1; MILLSIM_PLUGIN_PATH=" + (dir / "nowhere").string() + " " +
+                  MILLSIM_CLI + " plugins");
   EXPECT_TRUE(contains(listed.output, "nowhere: on the plugin search path but not a directory"))
       << listed.output;
 }
@@ -442,15 +443,16 @@ TEST(ReliabilityPlugins, ALibraryWithoutAManifestIsRefusedBeforeItsCodeRuns) {
   // A shared library whose constructor would leave a mark: it must never be loaded.
   const fs::path dir = fresh_test_dir("rel_not_a_plugin");
   write(dir / "src.cpp", "#include <fstream>\n__attribute__((constructor)) static void mark() "
-                         "{ std::ofstream(\"" + (dir / "ran").string() + "\") << 1; }\n");
+                         "{ std::ofstream(\"" +
+                             (dir / "ran").string() + "\") << 1; }\n");
   fs::create_directories(dir / "plugins");
   const std::string compile = "c++ -shared -fPIC -o " + (dir / "plugins" / "sneaky.so").string() +
                               " " + (dir / "src.cpp").string();
   ASSERT_EQ(std::system(compile.c_str()), 0);
-  write(dir / "scene.toml", "[plugins]\npaths = [\"plugins\"]\n" +
-                                read_text(small_mill_scene).replace(
-                                    read_text(small_mill_scene).find("rectangular_lifters"), 19,
-                                    "sneaky"));
+  write(dir / "scene.toml",
+        "[plugins]\npaths = [\"plugins\"]\n" +
+            read_text(small_mill_scene)
+                .replace(read_text(small_mill_scene).find("rectangular_lifters"), 19, "sneaky"));
   const auto r = run_millsim("check " + (dir / "scene.toml").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "read without loading it")) << r.output;

@@ -4,9 +4,9 @@
 // (MILLSIM_MAX_PARTICLE_STEPS, MILLSIM_MAX_MEMORY) so that what check accepts runs in well
 // under a second: refusing the rest is the limits' job, which this also exercises.
 #include "cli_support.hpp"
-#include "setup/mill_setup.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_reader.hpp"
+#include "setup/mill_setup.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,7 +24,9 @@ namespace fs = std::filesystem;
 
 struct Draw {
   std::mt19937_64 rng;
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
   // Log-uniform over [lo, hi] (lo > 0): every decade of a wide range equally often.
   double log_uniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
   int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }

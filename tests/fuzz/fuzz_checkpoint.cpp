@@ -7,8 +7,8 @@
 #include "core/binary_io.hpp"
 #include "run/checkpoint.hpp"
 #include "run/simulation.hpp"
-#include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
+#include "setup/mill_setup.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -30,7 +30,8 @@ bool elf_exports(const std::filesystem::path& file, std::string_view name) {
   if (!read_at(in, header.e_shoff, sections.data(), sections.size() * sizeof(Elf64_Shdr)))
     return false;
   for (const Elf64_Shdr& s : sections) {
-    if (s.sh_type != SHT_DYNSYM || s.sh_entsize != sizeof(Elf64_Sym) || s.sh_link >= sections.size())
+    if (s.sh_type != SHT_DYNSYM || s.sh_entsize != sizeof(Elf64_Sym) ||
+        s.sh_link >= sections.size())
       continue;
     const Elf64_Shdr& strings = sections[s.sh_link];
     constexpr uint64_t max_table = 64u << 20; // a plugin's tables are kilobytes
