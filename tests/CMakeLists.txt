@@ -34,6 +34,7 @@ add_executable(millsim_tests
   test_single_contact.cpp
   test_contact_calibration.cpp
   test_uncertainty.cpp
+  test_joint_fit.cpp
   test_reliability.cpp
   test_scene_property.cpp
 )

@@ -1,5 +1,6 @@
 #include "scene/scene_reader.hpp"
 
+#include "core/constants.hpp"
 #include "scene/input_file.hpp"
 #include "scene/liner_profile.hpp"
 #include "scene/resource_limits.hpp"
@@ -21,7 +22,6 @@ namespace millsim {
 
 namespace {
 
-constexpr double standard_gravity = 9.81;    // [m/s^2]
 constexpr double max_mill_diameter = 1000.0; // [m]
 constexpr double max_mill_length = 1000.0;   // [m]
 constexpr double max_speed_fraction = 3.0;   // of the critical speed [1]
