@@ -42,7 +42,7 @@ endfunction()
 
 # The plugin host: finds, checks and loads contact laws and liner geometries.
 millsim_room(plugins
-  SOURCES src/plugins/plugin_registry.cpp src/plugins/contact_model.cpp
+  SOURCES src/plugins/plugin_registry.cpp src/plugins/elf_symbols.cpp src/plugins/contact_model.cpp
   PUBLIC millsim::plugin_api
   PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS})
 
@@ -61,7 +61,8 @@ millsim_room(core
 
 # Scene files (TOML) to validated plain structs.
 millsim_room(scene
-  SOURCES src/scene/scene_error.cpp src/scene/table_reader.cpp src/scene/liner_profile.cpp
+  SOURCES src/scene/scene_error.cpp src/scene/resource_limits.cpp src/scene/input_file.cpp
+          src/scene/table_reader.cpp src/scene/liner_profile.cpp
           src/scene/scene_reader.cpp ${CMAKE_CURRENT_BINARY_DIR}/standard_scene.cpp
   ROOMS core plugins
   PUBLIC tomlplusplus::tomlplusplus
@@ -120,7 +121,7 @@ millsim_room(observe
 # What a run writes: power.csv, summary.json, the observers' files.
 millsim_room(output
   SOURCES src/output/power_figures.cpp src/output/power_csv.cpp src/output/summary.cpp
-          src/output/observer_set.cpp
+          src/output/observer_set.cpp src/output/output_lock.cpp
   ROOMS draw observe setup formulas scene core stats io
   PUBLIC tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt)

@@ -38,6 +38,8 @@ add_executable(millsim_tests
   test_study_plots.cpp
   test_uncertainty.cpp
   test_joint_fit.cpp
+  test_reliability.cpp
+  test_scene_property.cpp
 )
 target_link_libraries(millsim_tests PRIVATE millsim_uncertainty millsim_study millsim_run millsim_output millsim_observe
                       millsim_formulas millsim_setup millsim_conformance millsim_calibrate millsim_scene millsim_core
