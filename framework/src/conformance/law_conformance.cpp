@@ -462,14 +462,25 @@ std::vector<CheckResult> law_conformance(const PluginHandle& law) {
     return pass("prepare accepts the defaults", "with restitution 0.5, friction 0.5 where declared");
   });
   out.push_back(prepared);
+  // The checks below evaluate the law in buffers sized by its declared history width.
+  const std::vector<const char*> evaluating = {
+      "restitution against the reference", "contact time against time_scales()", "Coulomb cap",
+      "swap symmetry and history parity", "dissipated work is never negative",
+      "rotation invariance", "no energy gain in oblique impacts with spin",
+      "finite outputs at extreme overlaps"};
+  const char* history_name = "history stays within its declared width";
   if (prepared.status == CheckStatus::fail) {
-    for (const char* rest : {"restitution against the reference", "contact time against time_scales()",
-                             "Coulomb cap", "swap symmetry and history parity",
-                             "dissipated work is never negative", "rotation invariance",
-                             "no energy gain in oblique impacts with spin",
-                             "finite outputs at extreme overlaps",
-                             "history stays within its declared width"})
-      out.push_back(skip(rest, "prepare() refused the defaults"));
+    for (const char* rest : evaluating) out.push_back(skip(rest, "prepare() refused the defaults"));
+    out.push_back(skip(history_name, "prepare() refused the defaults"));
+    return out;
+  }
+  // First, inside guard rows: a law that writes past its history would corrupt the host's
+  // memory in every other check (AddressSanitizer stops the process there).
+  const CheckResult history = guarded(history_name, [&] { return history_width_check(law); });
+  out.push_back(history);
+  if (history.status == CheckStatus::fail) {
+    for (const char* rest : evaluating)
+      out.push_back(skip(rest, "not run: the law writes past its declared history width"));
     return out;
   }
   out.push_back(guarded("restitution against the reference", [&] { return restitution_check(law); }));
@@ -501,7 +512,6 @@ std::vector<CheckResult> law_conformance(const PluginHandle& law) {
   out.push_back(guarded("rotation invariance", [&] { return rotation_check(law); }));
   out.push_back(guarded("no energy gain in oblique impacts with spin", [&] { return energy_check(law); }));
   out.push_back(guarded("finite outputs at extreme overlaps", [&] { return finite_check(law); }));
-  out.push_back(guarded("history stays within its declared width", [&] { return history_width_check(law); }));
   return out;
 }
 
