@@ -84,16 +84,10 @@ int calibrate_mills_command(const CalibrateMillsOptions& options) {
   for (const MeasuredMill& mill : mills) {
     StudySpec study = paired_study(mill.scene, {});
     for (size_t i = 0; i < parameters.size(); ++i) {
-      StudyAxis axis;
-      axis.key = parameters[i].key;
-      axis.place = {"--parameter " + parameters[i].key, 0, 0};
-      for (const auto& point : design) {
-        axis.values.push_back(exact_number_text(point[i]));
-        axis.numbers.emplace_back(point[i]);
-        axis.labels.push_back(axis.values.back());
-        axis.places.push_back(axis.place);
-      }
-      study.axes.push_back(std::move(axis));
+      std::vector<std::string> values;
+      for (const auto& point : design) values.push_back(exact_number_text(point[i]));
+      study.axes.push_back(
+          paired_axis(parameters[i].key, {"--parameter " + parameters[i].key, 0, 0}, values));
     }
     cases.push_back(expand_study(study)); // every case validated before anything runs
     studies.push_back(std::move(study));

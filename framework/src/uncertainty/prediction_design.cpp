@@ -5,6 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
+#include <optional>
+
 namespace millsim {
 
 std::vector<UncertainInput> checked_uncertain_inputs(const std::filesystem::path& scene_file,
@@ -32,6 +35,23 @@ std::vector<UncertainInput> checked_uncertain_inputs(const std::filesystem::path
   return inputs;
 }
 
+StudyAxis paired_axis(std::string key, const SourcePlace& place, std::vector<std::string> values) {
+  StudyAxis axis;
+  axis.key = std::move(key);
+  axis.place = place;
+  for (const std::string& v : values) {
+    double x = 0.0;
+    const auto [end, error] = std::from_chars(v.data(), v.data() + v.size(), x);
+    axis.numbers.push_back(error == std::errc() && end == v.data() + v.size()
+                               ? std::optional<double>(x)
+                               : std::nullopt);
+    axis.places.push_back(place);
+  }
+  axis.labels = values;
+  axis.values = std::move(values);
+  return axis;
+}
+
 StudySpec paired_study(const std::filesystem::path& scene_file,
                        const std::vector<std::string>& overrides) {
   StudySpec study;
@@ -57,30 +77,14 @@ PredictionDesign prediction_design(const std::filesystem::path& scene_file,
   StudySpec& study = design.study;
   design.coordinates = latin_hypercube(samples, static_cast<int>(design.inputs.size()), seed);
   for (size_t i = 0; i < design.inputs.size(); ++i) {
-    StudyAxis axis;
-    axis.key = design.inputs[i].key;
-    axis.place = design.inputs[i].place;
-    for (int p = 0; p < samples; ++p) {
-      axis.values.push_back(value_text_at(design.inputs[i], design.coordinates[p][i]));
-      if (design.inputs[i].kind == DistributionKind::choice)
-        axis.numbers.emplace_back();
-      else
-        axis.numbers.emplace_back(std::stod(axis.values.back()));
-      axis.labels.push_back(axis.values.back());
-      axis.places.push_back(axis.place);
-    }
-    study.axes.push_back(std::move(axis));
+    std::vector<std::string> values;
+    for (int p = 0; p < samples; ++p)
+      values.push_back(value_text_at(design.inputs[i], design.coordinates[p][i]));
+    study.axes.push_back(paired_axis(design.inputs[i].key, design.inputs[i].place, values));
   }
-  StudyAxis seeds;
-  seeds.key = "run.seed";
-  seeds.place = {study.source, 0, 0};
-  for (int p = 0; p < samples; ++p) {
-    seeds.values.push_back(std::to_string(seed + static_cast<uint64_t>(p)));
-    seeds.numbers.emplace_back(static_cast<double>(seed + static_cast<uint64_t>(p)));
-    seeds.labels.push_back(seeds.values.back());
-    seeds.places.push_back(seeds.place);
-  }
-  study.axes.push_back(std::move(seeds));
+  std::vector<std::string> seeds;
+  for (int p = 0; p < samples; ++p) seeds.push_back(std::to_string(seed + static_cast<uint64_t>(p)));
+  study.axes.push_back(paired_axis("run.seed", {study.source, 0, 0}, seeds));
   return design;
 }
 

@@ -32,6 +32,10 @@ PredictionDesign prediction_design(const std::filesystem::path& scene_file,
 StudySpec paired_study(const std::filesystem::path& scene_file,
                        const std::vector<std::string>& overrides);
 
+// An axis of a paired study: case p takes values[p] (TOML text) of `key`; every value is
+// placed at `place` for messages.
+StudyAxis paired_axis(std::string key, const SourcePlace& place, std::vector<std::string> values);
+
 // The scene file's [uncertain] inputs (none: empty), each checked by resolving the scene
 // (overrides applied) with the input at each end of its distribution; a refusal is reported
 // at the input's entry in the table.
