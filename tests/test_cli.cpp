@@ -65,7 +65,7 @@ TEST(Cli, PluginsShowsVersionReferenceAndHistoryOfTheLaws) {
   const CliResult r = run_millsim("plugins");
   EXPECT_EQ(r.code, 0) << r.output;
   for (const char* expected :
-       {"hertz_mindlin (contact law 1.1.0, ABI 1.1)", "reference: Hertz (1882); Mindlin",
+       {"hertz_mindlin (contact law 1.1.0, ABI 1.2)", "reference: Hertz (1882); Mindlin",
         "youngs_modulus       [Pa] default 2e+11, >0", "history: shear_stiffness [N/m], even",
         "linear_spring_dashpot (contact law 1.2.0", "history: shear_displacement [m], even",
         "rolling_friction     [1] default 0, >=0", "(calibrated at start-up to be realised)"})

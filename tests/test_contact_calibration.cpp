@@ -97,6 +97,7 @@ TEST(ContactCalibration, PluginsBuiltForAbi10GetNoCorrection) {
   ASSERT_TRUE(restitution_parameter(*law).has_value());
   millsim_plugin_manifest old = law->manifest();
   old.abi_minor = 0;
+  old.manifest_size = static_cast<uint32_t>(manifest_size_of_minor(0)); // 1.0 had no 3D members
   EXPECT_EQ(manifest_problem(&old, law->path()), "");
   const Plugin as_old(nullptr, &old, law->path());
   EXPECT_FALSE(restitution_parameter(as_old).has_value());

@@ -1,4 +1,4 @@
-/* millsim plugin ABI, version 1.
+/* millsim plugin ABI, version 1.2.
  *
  * A plugin is a shared library that exports one C function,
  *     const millsim_plugin_manifest* millsim_get_manifest(void);
@@ -9,7 +9,9 @@
  *
  * Versioning: a change of MILLSIM_ABI_MAJOR breaks plugins; a minor version only appends
  * members at the end of structs (whose sizes the host checks) or flags, and never changes
- * meaning. 1.1 added MILLSIM_PARAM_RESTITUTION; the host still loads 1.0 plugins.
+ * meaning. 1.1 added MILLSIM_PARAM_RESTITUTION; 1.2 added contacts in three dimensions
+ * (millsim_contact_law_3d_api, appended to the manifest). The host still loads 1.0 and 1.1
+ * plugins, for 2D scenes.
  *
  * Units are SI everywhere. Conventions for a contact between body i and body j (j may be
  * the liner): n is the unit normal pointing from j to i, t = z x n its tangent in the
@@ -25,7 +27,7 @@
 #include <stdint.h>
 
 #define MILLSIM_ABI_MAJOR 1
-#define MILLSIM_ABI_MINOR 1
+#define MILLSIM_ABI_MINOR 2
 #define MILLSIM_MANIFEST_SYMBOL "millsim_get_manifest"
 
 #ifdef __cplusplus
@@ -115,6 +117,64 @@ typedef struct millsim_contact_law_api {
                       double impact_velocity, double* contact_time, double* critical_time_step);
 } millsim_contact_law_api;
 
+/* ABI 1.2: one double, or three, of a 3D contact's memory, zero when a contact is born. */
+typedef enum millsim_history_kind {
+  MILLSIM_HISTORY_SCALAR = 0, /* one double, left as the law wrote it */
+  /* three doubles (x, y, z), a vector in the contact plane (a tangential spring, say). Before
+   * every evaluate the host turns it into the current contact plane: it removes its
+   * component along the current normal and restores its length, so that a contact plane
+   * that rotates (a ball rolling round another, or round the turning shell) neither leaks
+   * the vector into the normal direction nor changes the energy it stores. */
+  MILLSIM_HISTORY_TANGENT_VECTOR = 1
+} millsim_history_kind;
+
+typedef struct millsim_history_spec_3d {
+  const char* name;
+  const char* unit;
+  int32_t parity; /* +1: unchanged when i and j swap, -1: changes sign */
+  int32_t kind;   /* millsim_history_kind */
+} millsim_history_spec_3d;
+
+/* ABI 1.2: a batch of 3D contacts of one law and one material pair. Scalars as in
+ * millsim_contact_batch; a vector is three doubles (x, y, z) per contact, back to back
+ * (entry c at [3c, 3c + 3)). n is the unit normal from j to i; the force on i is
+ * F_n n + F_t with F_t in the contact plane, and j receives the opposite. The host keeps the
+ * contact point at the middle of the overlap. */
+typedef struct millsim_contact_batch_3d {
+  size_t count;
+  double dt; /* time step [s] */
+
+  const double* overlap;      /* delta_n > 0 [m] */
+  const double* overlap_rate; /* d(delta_n)/dt, > 0 while approaching [m/s] */
+  const double* normal;       /* vector: n, unit [1] */
+  const double* tangential_velocity; /* vector: velocity of i's contact point relative to j's,
+                                        in the contact plane [m/s] */
+  const double* relative_spin; /* vector: omega_i - omega_j (liner, end wall: omega_i - the
+                                  mill's angular velocity) [rad/s] */
+  const double* r_eff;         /* r_i r_j / (r_i + r_j); liner, end wall: r_i [m] */
+  const double* m_eff;         /* m_i m_j / (m_i + m_j); liner, end wall: m_i [kg] */
+  double* history;             /* count rows of history_stride doubles, in/out */
+  size_t history_stride;
+
+  double* force_normal;     /* F_n on i, > 0 repulsive [N] */
+  double* force_tangential; /* vector: F_t on i, in the contact plane [N] */
+  double* torque_rolling;   /* vector: extra torque on i (rolling and twisting resistance);
+                               j gets the opposite [N m] */
+  double* work_normal_damping;     /* energy dissipated in this step, >= 0 [J] */
+  double* work_tangential_damping; /* [J] */
+  double* work_friction_slip;      /* [J] */
+} millsim_contact_batch_3d;
+
+/* ABI 1.2: what a contact law adds to run 3D scenes. It shares the parameters, prepare() and
+ * time_scales() of its millsim_contact_law_api (the same prepared constants reach both
+ * evaluates); only the history layout and the batch differ. */
+typedef struct millsim_contact_law_3d_api {
+  size_t n_history; /* entries of `history`; a row is as wide as their doubles together */
+  const millsim_history_spec_3d* history;
+  /* Computes forces and dissipated work for a whole 3D batch. Must not throw. */
+  void (*evaluate)(const double* prepared, millsim_contact_batch_3d* batch);
+} millsim_contact_law_3d_api;
+
 typedef enum millsim_primitive_type {
   MILLSIM_SEGMENT = 1, /* straight line from (x0,y0) to (x1,y1) */
   MILLSIM_ARC = 2,     /* arc about (cx,cy), counter-clockwise from (x0,y0) to (x1,y1):
@@ -170,6 +230,14 @@ typedef struct millsim_plugin_manifest {
   const char* reference; /* where its equations come from */
   const millsim_contact_law_api* contact_law; /* when kind is MILLSIM_KIND_CONTACT_LAW */
   const millsim_geometry_api* geometry;       /* when kind is MILLSIM_KIND_GEOMETRY */
+
+  /* ABI 1.2 (absent from the manifests of 1.0 and 1.1 plugins, which the host reads by their
+   * smaller manifest_size): */
+  uint32_t history_spec_3d_size;
+  uint32_t contact_batch_3d_size;
+  uint32_t contact_law_3d_api_size;
+  /* null: the law runs 2D scenes only, and a 3D scene that names it is refused */
+  const millsim_contact_law_3d_api* contact_law_3d;
 } millsim_plugin_manifest;
 
 typedef const millsim_plugin_manifest* (*millsim_manifest_fn)(void);

@@ -237,7 +237,11 @@ constexpr millsim_plugin_manifest make_manifest(int32_t kind, const millsim_cont
                                  Plugin::summary,
                                  Plugin::reference,
                                  law,
-                                 geometry};
+                                 geometry,
+                                 sizeof(millsim_history_spec_3d),
+                                 sizeof(millsim_contact_batch_3d),
+                                 sizeof(millsim_contact_law_3d_api),
+                                 nullptr};
 }
 
 } // namespace millsim::sdk

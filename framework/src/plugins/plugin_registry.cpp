@@ -67,6 +67,12 @@ std::span<const millsim_param_spec> Plugin::params() const {
   return {manifest_->geometry->params, manifest_->geometry->n_params};
 }
 
+size_t manifest_size_of_minor(uint32_t abi_minor) {
+  // ABI 1.0 and 1.1 manifests end before the 3D members that 1.2 appended.
+  return abi_minor >= 2 ? sizeof(millsim_plugin_manifest)
+                        : offsetof(millsim_plugin_manifest, history_spec_3d_size);
+}
+
 std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& path) {
   std::ostringstream why;
   const std::string rebuild = "rebuild the plugin against this millsim's plugin_api.h (ABI " +
@@ -90,7 +96,7 @@ std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& p
     uint32_t plugin;
     size_t host;
   } sizes[] = {
-      {"millsim_plugin_manifest", m->manifest_size, sizeof(millsim_plugin_manifest)},
+      {"millsim_plugin_manifest", m->manifest_size, manifest_size_of_minor(m->abi_minor)},
       {"millsim_param_spec", m->param_spec_size, sizeof(millsim_param_spec)},
       {"millsim_history_spec", m->history_spec_size, sizeof(millsim_history_spec)},
       {"millsim_contact_batch", m->contact_batch_size, sizeof(millsim_contact_batch)},
@@ -104,6 +110,26 @@ std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& p
           << " bytes in the plugin but " << s.host << " here (toolchain "
           << (m->toolchain ? m->toolchain : "?") << "); " << rebuild;
       return why.str();
+    }
+  }
+  if (m->abi_minor >= 2) {
+    const struct {
+      const char* what;
+      uint32_t plugin;
+      size_t host;
+    } sizes_3d[] = {
+        {"millsim_history_spec_3d", m->history_spec_3d_size, sizeof(millsim_history_spec_3d)},
+        {"millsim_contact_batch_3d", m->contact_batch_3d_size, sizeof(millsim_contact_batch_3d)},
+        {"millsim_contact_law_3d_api", m->contact_law_3d_api_size,
+         sizeof(millsim_contact_law_3d_api)},
+    };
+    for (const auto& s : sizes_3d) {
+      if (s.plugin != s.host) {
+        why << path.string() << ": struct " << s.what << " is " << s.plugin
+            << " bytes in the plugin but " << s.host << " here (toolchain "
+            << (m->toolchain ? m->toolchain : "?") << "); " << rebuild;
+        return why.str();
+      }
     }
   }
   if (m->name == nullptr || path.stem().string() != m->name) {
@@ -181,7 +207,7 @@ PluginHandle PluginRegistry::open(const fs::path& file) {
   if (std::string problem = manifest_problem(manifest, canonical); !problem.empty()) {
     // The name is only read from a manifest laid out as this host's.
     const bool readable = manifest && manifest->abi_major == MILLSIM_ABI_MAJOR &&
-                          manifest->manifest_size == sizeof(millsim_plugin_manifest) &&
+                          manifest->manifest_size == manifest_size_of_minor(manifest->abi_minor) &&
                           manifest->name;
     throw PluginError(problem, readable ? manifest->name : "");
   }

@@ -52,6 +52,9 @@ private:
 
 using PluginHandle = std::shared_ptr<const Plugin>;
 
+// The manifest size a plugin built for ABI 1.`abi_minor` has [bytes].
+size_t manifest_size_of_minor(uint32_t abi_minor);
+
 // Checks what a library's manifest says about its ABI before anything else is used.
 // Returns an empty string when the manifest is acceptable, else what is wrong and the fix.
 std::string manifest_problem(const millsim_plugin_manifest* manifest,
