@@ -63,7 +63,7 @@ millsim_room(core
 millsim_room(scene
   SOURCES src/scene/scene_error.cpp src/scene/resource_limits.cpp src/scene/input_file.cpp
           src/scene/table_reader.cpp src/scene/liner_profile.cpp
-          src/scene/scene_reader.cpp ${CMAKE_CURRENT_BINARY_DIR}/standard_scene.cpp
+          src/scene/scene_reader.cpp src/scene/scene_include.cpp ${CMAKE_CURRENT_BINARY_DIR}/standard_scene.cpp
   ROOMS core plugins
   PUBLIC tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt)

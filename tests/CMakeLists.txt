@@ -20,6 +20,7 @@ add_executable(millsim_tests
   test_geometries.cpp
   test_profile.cpp
   test_scene.cpp
+  test_scene_include.cpp
   test_scene_pairs.cpp
   test_mill.cpp
   test_target_ci.cpp

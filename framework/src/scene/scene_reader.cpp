@@ -2,6 +2,7 @@
 
 #include "core/constants.hpp"
 #include "scene/input_file.hpp"
+#include "scene/scene_include.hpp"
 #include "scene/liner_profile.hpp"
 #include "scene/resource_limits.hpp"
 #include "scene/table_reader.hpp"
@@ -47,6 +48,10 @@ void reject_unknown_tables(const toml::table& scene, const std::string& source) 
   for (auto&& [key, value] : scene) {
     const std::string name(key.str());
     if (std::find(known_tables.begin(), known_tables.end(), name) != known_tables.end()) continue;
+    if (name == "include")
+      throw SceneError(place_of(value, source), name,
+                       "include is read from scene files only (not from --set, studies' inline "
+                       "scenes or included files)");
     std::string message = "unknown table";
     if (auto guess = closest_word(name, known_tables))
       message += "; did you mean '" + *guess + "'?";
@@ -220,9 +225,15 @@ toml::table parse_scene_text(std::string_view text, const std::string& source) {
 }
 
 toml::table parse_scene_file(const fs::path& file) {
-  return parse_scene_text(
+  toml::table scene = parse_scene_text(
       read_input_file(file, "", "scene file", resource_limit(Resource::input_bytes)),
       file.string());
+  merge_includes(scene, file, [](const fs::path& fragment) {
+    return parse_scene_text(
+        read_input_file(fragment, "", "included file", resource_limit(Resource::input_bytes)),
+        fragment.string());
+  });
+  return scene;
 }
 
 void apply_override(toml::table& scene, std::string_view assignment) {
