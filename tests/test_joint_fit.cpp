@@ -119,6 +119,12 @@ TEST(CalibrateMillsCli, SyntheticMeasurementsGiveAPosteriorThatHoldsTheHiddenVal
                                              << test::read_text(dir / "fit" / "uncertain.toml");
   const auto check = test::run_millsim("check " + (dir / "with_posterior.toml").string());
   EXPECT_EQ(check.code, 0) << check.output;
+  // Or included: the posterior is cut to the fit's bounds, so check resolves every draw.
+  std::ofstream(dir / "including.toml") << "include = [\"fit/uncertain.toml\"]\n" << mill;
+  const auto included = test::run_millsim("check " + (dir / "including.toml").string());
+  EXPECT_EQ(included.code, 0) << included.output;
+  EXPECT_NE(test::read_text(dir / "fit" / "uncertain.toml").find("within = [0.2, 0.8]"),
+            std::string::npos);
 }
 
 TEST(CalibrateMillsCli, AGrossMeasurementIsRefusedNamingItsLine) {

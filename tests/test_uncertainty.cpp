@@ -134,6 +134,37 @@ geometry = { choice = ["rectangular_lifters", "triangular_lifters"] }
   EXPECT_EQ(value_text_at(geometry, 0.51), "'triangular_lifters'");
 }
 
+TEST(UncertainInputs, ANormalCutToWithinDrawsOnlyInsideItsBounds) {
+  const auto inputs = read_uncertain_inputs(
+      scene_text("[uncertain]\n\"contact.friction\" = { normal = [0.09, 0.03], within = [0.05, 0.8] }\n"),
+      "scene.toml");
+  ASSERT_EQ(inputs.size(), 1u);
+  const UncertainInput& friction = inputs[0];
+  // Phi from the error function, independently of the implementation's Boost quantile.
+  const auto phi = [](double x) { return 0.5 * std::erfc(-(x - 0.09) / (0.03 * std::sqrt(2.0))); };
+  const double p_lo = phi(0.05), p_hi = 1.0 - 0.0005; // cut at lo; above, the 99.9 % truncation
+  EXPECT_NEAR(std::stod(value_text_at(friction, 0.0)), 0.05, 1e-12);
+  EXPECT_NEAR(std::stod(value_text_at(friction, 1.0)), 0.09 + 3.290527 * 0.03, 1e-6);
+  for (const double u : {0.1, 0.5, 0.9}) {
+    const double x = std::stod(value_text_at(friction, u));
+    EXPECT_NEAR((phi(x) - p_lo) / (p_hi - p_lo), u, 1e-9) << u;
+  }
+  const auto error_of = [](const std::string& text) -> std::string {
+    try {
+      read_uncertain_inputs(scene_text(text), "scene.toml");
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of("[uncertain]\n\"a.b\" = { normal = [0.5, 0.01], within = [0.9, 1.0] }\n")
+                .find("nothing is left to draw"),
+            std::string::npos);
+  EXPECT_NE(error_of("[uncertain]\n\"a.b\" = { normal = [0.5, 0.1], within = [0.9, 0.1] }\n")
+                .find("lo < hi"),
+            std::string::npos);
+}
+
 TEST(UncertainInputs, AMalformedDistributionNamesItsLineAndKey) {
   const auto error_of = [](const std::string& text) -> std::string {
     try {

@@ -30,8 +30,8 @@ void write_joint_fit(const std::filesystem::path& dir, const std::vector<FitPara
                      const std::vector<MeasuredMill>& mills, const JointFit& fit, int samples) {
   toml::table params, calibrated, mill_table;
   toml::array correlation, unidentified;
-  std::string uncertain = "# The posterior of millsim calibrate mills as independent normals (the "
-                          "correlation is in calibration.json)\n[uncertain]\n";
+  std::string uncertain = "# The posterior of millsim calibrate mills as independent normals cut to "
+                          "the fit's bounds (the correlation is in calibration.json)\n[uncertain]\n";
   for (size_t i = 0; i < parameters.size(); ++i) {
     params.insert(parameters[i].key,
                   toml::table{{"mean", fit.mean[i]}, {"sd", fit.sd[i]}, {"map", fit.map[i]},
@@ -39,8 +39,11 @@ void write_joint_fit(const std::filesystem::path& dir, const std::vector<FitPara
     insert_dotted(calibrated, parameters[i].key, fit.mean[i]);
     correlation.push_back(toml::array{});
     for (const double c : fit.correlation[i]) correlation.back().as_array()->push_back(c);
-    uncertain += fmt::format("\"{}\" = {{ normal = [{}, {}] }}\n", parameters[i].key,
-                             exact_number_text(fit.mean[i]), exact_number_text(fit.sd[i]));
+    // The prior was uniform on the bounds, so the posterior has no mass outside them.
+    uncertain += fmt::format("\"{}\" = {{ normal = [{}, {}], within = [{}, {}] }}\n",
+                             parameters[i].key, exact_number_text(fit.mean[i]),
+                             exact_number_text(fit.sd[i]), exact_number_text(parameters[i].lo),
+                             exact_number_text(parameters[i].hi));
   }
   for (size_t m = 0; m < mills.size(); ++m)
     mill_table.insert(mills[m].scene.filename().string(),

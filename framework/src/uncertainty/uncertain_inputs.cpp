@@ -8,15 +8,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace millsim {
 namespace {
 
 const std::vector<std::string> distribution_names = {"uniform", "normal", "choice"};
 
-bool is_distribution(const toml::table& t) {
-  return t.size() == 1 && std::find(distribution_names.begin(), distribution_names.end(),
-                                    std::string(t.cbegin()->first.str())) != distribution_names.end();
+// The distribution's name: the table's one key, beside `within` for a normal.
+std::optional<std::string> distribution_name(const toml::table& t) {
+  for (auto&& [key, value] : t) {
+    const std::string name(key.str());
+    const bool bounded_normal = t.size() == 2 && name == "normal" && t.contains("within");
+    if ((t.size() == 1 || bounded_normal) &&
+        std::find(distribution_names.begin(), distribution_names.end(), name) !=
+            distribution_names.end())
+      return name;
+  }
+  return std::nullopt;
 }
 
 // Two finite numbers [a, b].
@@ -31,12 +40,30 @@ std::pair<double, double> number_pair(const toml::node& node, const UncertainInp
   return {x, y};
 }
 
-UncertainInput read_one(const std::string& key, const toml::table& t, const std::string& source) {
+// The cumulative probabilities that bound a normal: its central 99.9 %, cut to `within`.
+void bound_normal(const toml::table& t, UncertainInput& input) {
+  input.lowest_probability = normal_truncation / 2;
+  input.highest_probability = 1.0 - normal_truncation / 2;
+  const toml::node* within = t.get("within");
+  if (within == nullptr) return;
+  const auto [lo, hi] = number_pair(*within, input, "within = [lo, hi]");
+  if (!(lo < hi)) throw SceneError(input.place, input.key, "within = [lo, hi] needs lo < hi");
+  const boost::math::normal_distribution<double> normal(input.first, input.second);
+  input.lowest_probability = std::max(input.lowest_probability, boost::math::cdf(normal, lo));
+  input.highest_probability = std::min(input.highest_probability, boost::math::cdf(normal, hi));
+  if (!(input.lowest_probability < input.highest_probability))
+    throw SceneError(input.place, input.key,
+                     fmt::format("within = [{}, {}] lies outside the central 99.9 % of the normal "
+                                 "(mean {} +- 3.29 x sd {}): nothing is left to draw",
+                                 lo, hi, input.first, input.second));
+}
+
+UncertainInput read_one(const std::string& key, const toml::table& t, const std::string& name,
+                        const std::string& source) {
   UncertainInput input;
   input.key = key;
   input.place = place_of(t, source);
-  const std::string name(t.cbegin()->first.str());
-  const toml::node& value = t.cbegin()->second;
+  const toml::node& value = *t.get(name);
   if (name == "uniform") {
     input.kind = DistributionKind::uniform;
     std::tie(input.first, input.second) = number_pair(value, input, "uniform = [lo, hi]");
@@ -47,6 +74,7 @@ UncertainInput read_one(const std::string& key, const toml::table& t, const std:
     std::tie(input.first, input.second) = number_pair(value, input, "normal = [mean, sd]");
     if (!(input.second > 0.0))
       throw SceneError(input.place, key, "normal = [mean, sd] needs sd > 0");
+    bound_normal(t, input);
   } else {
     input.kind = DistributionKind::choice;
     const toml::array* a = value.as_array();
@@ -66,8 +94,8 @@ void collect(const toml::table& table, const std::string& prefix, const std::str
       throw SceneError(place_of(node, source), std::string(uncertain_table) + "." + key,
                        "expected a distribution: { uniform = [lo, hi] }, { normal = [mean, sd] } "
                        "or { choice = [...] }");
-    if (is_distribution(*t)) {
-      out.push_back(read_one(key, *t, source));
+    if (const auto name = distribution_name(*t)) {
+      out.push_back(read_one(key, *t, *name, source));
       continue;
     }
     const bool all_tables = !t->empty() && std::all_of(t->cbegin(), t->cend(), [](auto&& entry) {
@@ -84,9 +112,10 @@ void collect(const toml::table& table, const std::string& prefix, const std::str
   }
 }
 
-double truncated_normal_quantile(double mean, double sd, double u) {
-  const boost::math::normal_distribution<double> normal(mean, sd);
-  return boost::math::quantile(normal, normal_truncation / 2 + (1.0 - normal_truncation) * u);
+double truncated_normal_quantile(const UncertainInput& input, double u) {
+  const boost::math::normal_distribution<double> normal(input.first, input.second);
+  return boost::math::quantile(normal, input.lowest_probability +
+                                           (input.highest_probability - input.lowest_probability) * u);
 }
 
 } // namespace
@@ -107,7 +136,7 @@ std::string value_text_at(const UncertainInput& input, double u) {
   case DistributionKind::uniform:
     return exact_number_text(input.first + (input.second - input.first) * u);
   case DistributionKind::normal:
-    return exact_number_text(truncated_normal_quantile(input.first, input.second, u));
+    return exact_number_text(truncated_normal_quantile(input, u));
   case DistributionKind::choice: {
     const auto n = input.choices.size();
     return input.choices[std::min(n - 1, static_cast<size_t>(u * static_cast<double>(n)))];

@@ -5,12 +5,15 @@
 //   [uncertain]
 //   "contact.friction" = { uniform = [0.2, 0.4] }     # [lo, hi], in the key's own unit
 //   "contact.restitution" = { normal = [0.5, 0.05] }  # [mean, sd], truncated (see below)
+//   "contact.friction" = { normal = [0.09, 0.03], within = [0.05, 0.8] }  # and cut to [lo, hi]
 //   "liner.shape" = { choice = ["rectangular", "trapezoidal"] }
 //   "charge.sizes" = { choice = [[...], [...]] }      # a whole table or array, too
 //
 // Keys are dotted scene keys (quoted), or nested tables: [uncertain.contact] friction = {...}.
 // A normal distribution is truncated to its central 99.9 % (mean +- 3.29 sd), so that the
-// values a design can draw form a bounded range that `check` validates end to end.
+// values a design can draw form a bounded range that `check` validates end to end; with
+// `within = [lo, hi]` it is cut to [lo, hi] as well (a posterior on a bounded prior, a key
+// that must stay positive).
 #pragma once
 
 #include "scene/scene_error.hpp"
@@ -28,6 +31,8 @@ struct UncertainInput {
   std::string key; // dotted scene key
   DistributionKind kind = DistributionKind::uniform;
   double first = 0.0, second = 0.0; // uniform: lo, hi; normal: mean, sd
+  // normal: the cumulative probabilities between which it is drawn (its truncation)
+  double lowest_probability = 0.0, highest_probability = 1.0;
   std::vector<std::string> choices; // choice: each value as TOML text
   SourcePlace place;                // of the entry, for messages
 };
