@@ -78,6 +78,32 @@ TEST(ContactCalibration, ClampedLawsRealiseTheTargetRestitution) {
   }
 }
 
+// restitution_floor refuses inputs below 0.25 in prepare(), inside its declared bounds.
+// The target is what input 0.3 realises (clamped: more than 0.3), so the bracket's first trial
+// towards the lower bound, target / 2, lies outside the law's domain.
+TEST(ContactCalibration, TheBracketStopsAtTheEdgeOfTheLawsDomain) {
+  PluginRegistry tests({MILLSIM_LAW_TEST_PLUGIN_DIR});
+  const PluginHandle law = tests.load("restitution_floor", MILLSIM_KIND_CONTACT_LAW);
+  const ImpactCase impact = impact_of(ImpactPair::ball_ball);
+  const double target = reference_impact(ContactModel(law, {4e5, 0.3}), impact).restitution;
+  ASSERT_GT(target, 0.3);
+  ASSERT_LT(target / 2, 0.25);
+  const RestitutionCalibration c = calibrate_restitution(law, {4e5, target}, 1, impact);
+  EXPECT_NEAR(c.input, 0.3, 1e-6);
+  EXPECT_NEAR(c.realised, target, restitution_tolerance);
+
+  // Below what the domain's edge realises, no accepted input reaches the target.
+  const double at_edge = reference_impact(ContactModel(law, {4e5, 0.25}), impact).restitution;
+  try {
+    calibrate_restitution(law, {4e5, 0.9 * at_edge}, 1, impact);
+    FAIL() << "an unreachable target was calibrated";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("valid values end at about 0.25"), std::string::npos) << message;
+    EXPECT_NE(message.find("is below 0.25"), std::string::npos) << message;
+  }
+}
+
 TEST(ContactCalibration, UnclampedLawsNeedNoCorrection) {
   for (const std::string name : {"linear_spring_dashpot", "hertz_mindlin"}) {
     const PluginHandle law = law_plugin(name);

@@ -46,21 +46,40 @@ RestitutionCalibration calibrate_restitution(const PluginHandle& law,
   if (best_error < restitution_tolerance) return c;
 
   // The realised restitution rises with the input (less damping). Bracket the root between
-  // the target and a point moved towards the bound, halving the distance left each time.
+  // the target and a point moved towards the bound, halving the distance left each time. A
+  // trial that the law's prepare() refuses lies outside its domain: it becomes the edge to
+  // halve towards, from the last accepted trial, so the bracket ends at the domain's edge.
   const bool lower = at_target > target;
-  const double bound = lower ? spec.min_value : spec.max_value;
+  double edge = lower ? spec.min_value : spec.max_value;
+  double anchor = target; // the last accepted trial the halving starts from
   double a = target, fa = at_target - target;
   double b = target, fb = fa;
-  for (int k = 1; k <= 60 && fa * fb > 0.0; ++k) {
-    a = b;
-    fa = fb;
-    b = bound + (target - bound) * std::ldexp(1.0, -k);
-    fb = realised(b) - target;
+  std::string refusal;
+  for (int k = 1, halvings = 1; k <= 120 && halvings <= 60 && fa * fb > 0.0; ++k, ++halvings) {
+    const double trial_input = edge + (anchor - edge) * std::ldexp(1.0, -halvings);
+    try {
+      const double f = realised(trial_input) - target;
+      a = b;
+      fa = fb;
+      b = trial_input;
+      fb = f;
+    } catch (const PluginError& e) {
+      refusal = e.what();
+      edge = trial_input;
+      anchor = b;
+      halvings = 0;
+    }
   }
   if (fa * fb > 0.0) {
     std::ostringstream why;
-    why << "no value of '" << spec.name << "' within its bounds realises the restitution "
-        << target << " (the nearest reachable is " << fb + target << ")";
+    why << "no value of '" << spec.name << "' ";
+    if (refusal.empty())
+      why << "within its bounds";
+    else
+      why << "that the law accepts (its valid values end at about " << b << "; beyond it "
+          << refusal << ")";
+    why << " realises the restitution " << target << " (the nearest reachable is "
+        << fb + target << ")";
     throw std::runtime_error(why.str());
   }
   if (a > b) {
