@@ -47,7 +47,7 @@ millsim_room(plugins
   PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS})
 
 # Statistics of a series: overlapping batch means and their interval.
-millsim_room(stats SOURCES src/stats/batch_means.cpp PRIVATE Boost::headers)
+millsim_room(stats SOURCES src/stats/batch_means.cpp src/stats/mser.cpp PRIVATE Boost::headers)
 
 # Files written so that a reader never sees half of one.
 millsim_room(io SOURCES src/io/atomic_file.cpp)

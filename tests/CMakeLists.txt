@@ -21,6 +21,7 @@ add_executable(millsim_tests
   test_profile.cpp
   test_scene.cpp
   test_scene_include.cpp
+  test_mser.cpp
   test_scene_pairs.cpp
   test_mill.cpp
   test_target_ci.cpp
