@@ -14,7 +14,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <dlfcn.h>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -161,6 +163,28 @@ TEST(ContactCalibration, StartUpRealisesTheSceneRestitution) {
   const toml::table summary = restitution_summary(m.restitution);
   EXPECT_EQ(summary["ball-ball"]["target"].value<double>(), 0.3);
   EXPECT_EQ(summary["ball-liner"]["input"].value<double>(), m.restitution[1].calibration.input);
+}
+
+// A start prepares each pair class's model once, besides the calibration's trials: the test
+// law counts its prepare() calls.
+TEST(ContactCalibration, StartUpPreparesEachModelOnce) {
+  std::string text = edited_standard("law = \"linear_spring_dashpot\"", "law = \"counting_law\"");
+  text.replace(text.find("seed = 1"), 8,
+               "seed = 1\n[plugins]\npaths = [\"" MILLSIM_LAW_TEST_PLUGIN_DIR "\"]");
+  const SceneSpec scene = resolve_text(text);
+  void* file = dlopen(scene.contact.plugin->path().c_str(), RTLD_NOW | RTLD_NOLOAD);
+  ASSERT_NE(file, nullptr);
+  const auto prepares = reinterpret_cast<int64_t (*)()>(dlsym(file, "counting_law_prepares"));
+  ASSERT_NE(prepares, nullptr);
+  const int64_t before = prepares();
+  const MillModel model = build_mill(scene);
+  ASSERT_EQ(model.restitution.size(), 2u);
+  int64_t trials = 0;
+  for (const PairRestitution& p : model.restitution)
+    trials += p.calibration.impacts;
+  EXPECT_EQ(trials, 2); // the requested restitution is realised at the first trial
+  EXPECT_EQ(prepares() - before, trials + 2);
+  dlclose(file);
 }
 
 TEST(ContactCalibration, CommandWritesContactJsonAndTheCalibratedScene) {

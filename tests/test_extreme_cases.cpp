@@ -32,7 +32,7 @@ std::shared_ptr<const ContactModel> hertz_law(double youngs_modulus, double e) {
 }
 
 // The recommended step of a law for a pair: its contact time at speed v over
-// TimeStepAdvice::steps_per_contact, as time_step_advice() gives it for a scene.
+// TimeStepAdvice::steps_per_contact, as prepare_contacts() gives it for a scene.
 double recommended_step(const ContactModel& law, double m_eff, double r_eff, double v,
                         double steps_per_contact = TimeStepAdvice::steps_per_contact) {
   // Disc inertia: the tangential mode's effective mass is m_eff / 3.
@@ -325,7 +325,7 @@ TEST(ExtremeCases, TimeStepJustUnderTheCriticalStepAndJustOver) {
   EXPECT_LE(hit.restitution, 1.0);
 
   // A mill scene just over the critical step is refused, naming both steps.
-  const double critical = time_step_advice(small_mill({})).critical;
+  const double critical = prepare_contacts(small_mill({})).time_steps.critical;
   try {
     build_mill(small_mill({"run.time_step=" + std::to_string(1.1 * critical)}));
     FAIL() << "a step above the critical one was accepted";
@@ -360,7 +360,7 @@ TEST(ExtremeCases, TimeStepJustUnderTheCriticalStepAndJustOver) {
 
 TEST(ExtremeCases, AnEnergyBlowUpExitsWithThreeAndWritesNoResult) {
   const fs::path dir = fresh_test_dir("energy_blow_up");
-  const double critical = time_step_advice(small_mill({})).critical;
+  const double critical = prepare_contacts(small_mill({})).time_steps.critical;
   char step[64];
   std::snprintf(step, sizeof step, "%.17g", 0.9 * critical);
   const CliResult r = run_millsim("run " + small_mill_scene + " --set run.time_step=" + step +

@@ -203,7 +203,7 @@ TEST(Scene, AFillingThatCannotBePlacedNamesTheKey) {
 
 TEST(Scene, CriticalTimeStepMatchesTheClosedForm) {
   const SceneSpec s = standard();
-  const TimeStepAdvice a = time_step_advice(s);
+  const TimeStepAdvice a = prepare_contacts(s).time_steps;
   const double m = 7850.0 * M_PI / 6.0 * std::pow(0.013, 3); // lightest ball
   const double zeta = -std::log(0.5) / std::sqrt(M_PI * M_PI + std::log(0.5) * std::log(0.5));
   const double contact = M_PI * std::sqrt(0.5 * m / 4e5) / std::sqrt(1.0 - zeta * zeta);

@@ -91,7 +91,7 @@ TEST(BallLiner, ValuesAreCheckedAgainstTheLawsSpecs) {
 TEST(BallLiner, TimeStepAdviceSeesBothPairs) {
   const SceneSpec stiff = resolve_text(
       with_ball_liner("[contact.ball_liner]\nnormal_stiffness = 4e7\nshear_stiffness = 3e5"));
-  const TimeStepAdvice a = time_step_advice(stiff);
+  const TimeStepAdvice a = prepare_contacts(stiff).time_steps;
   // The lightest ball (1.3 cm) against the liner is the shortest contact now.
   const double m = 7850.0 * std::numbers::pi / 6.0 * std::pow(0.013, 3);
   const double l = std::log(0.5);

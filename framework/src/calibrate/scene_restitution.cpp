@@ -11,7 +11,6 @@ namespace millsim {
 
 namespace {
 
-
 double mean_diameter(const ChargeRecipe& charge) {
   double sum = 0.0, weight = 0.0;
   for (const SizeClass& s : charge.sizes) {
@@ -29,11 +28,11 @@ ImpactCase design_impact(const SceneSpec& scene, ImpactPair pair) {
   return {pair, mass, 0.5 * d, std::sqrt(2.0 * standard_gravity * scene.mill_diameter)};
 }
 
-std::vector<PairRestitution> realise_restitution(SceneSpec& scene) {
+std::vector<PairRestitution> realise_restitution(const SceneSpec& scene) {
   std::vector<PairRestitution> out;
   const struct {
     ImpactPair pair;
-    PluginChoice* choice;
+    const PluginChoice* choice;
     const char* table;
   } classes[] = {{ImpactPair::ball_ball, &scene.contact, "contact"},
                  {ImpactPair::ball_liner, &scene.ball_liner_contact, "contact.ball_liner"}};
@@ -41,7 +40,7 @@ std::vector<PairRestitution> realise_restitution(SceneSpec& scene) {
     const auto index = restitution_parameter(*c.choice->plugin);
     if (!index) continue;
     const ImpactCase impact = design_impact(scene, c.pair);
-    PairRestitution p{c.pair, std::string(c.choice->plugin->name()), impact.speed,
+    PairRestitution p{c.pair, std::string(c.choice->plugin->name()), *index, impact.speed,
                       2.0 * impact.ball_radius, {}};
     try {
       p.calibration = calibrate_restitution(c.choice->plugin, c.choice->values, *index, impact);
@@ -52,10 +51,18 @@ std::vector<PairRestitution> realise_restitution(SceneSpec& scene) {
       if (!scene.places.count(key)) key = "contact." + name;
       throw SceneError(scene.place(key), key, e.what());
     }
-    c.choice->values[*index] = p.calibration.input;
     out.push_back(std::move(p));
   }
   return out;
+}
+
+std::vector<double> law_input(const SceneSpec& scene, ImpactPair pair,
+                              const std::vector<PairRestitution>& pairs) {
+  std::vector<double> values =
+      (pair == ImpactPair::ball_ball ? scene.contact : scene.ball_liner_contact).values;
+  for (const PairRestitution& p : pairs)
+    if (p.pair == pair) values[p.parameter] = p.calibration.input;
+  return values;
 }
 
 toml::table restitution_summary(const std::vector<PairRestitution>& pairs) {

@@ -136,8 +136,7 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
   SceneSpec calibrated = scene;
   (pair == ImpactPair::ball_ball ? calibrated.contact : calibrated.ball_liner_contact).values =
       values;
-  realise_restitution(calibrated);
-  const TimeStepAdvice advice = time_step_advice(calibrated);
+  const TimeStepAdvice advice = prepare_contacts(calibrated).time_steps;
   // This pair's own stable step; the tangential mode is lighter by kappa / (1 + kappa).
   const double kappa = inertia_factor(scene.charge.inertia);
   const double tangential = kappa / (1.0 + kappa);

@@ -84,7 +84,8 @@ std::vector<ConvergenceRow> mill_convergence(const std::optional<std::string>& s
     const double dt = f * base_step;
     o.push_back(fmt::format("run.time_step={}", dt));
     const SceneSpec s = load_scene(scene_file, o);
-    const TimeStepAdvice advice = time_step_advice(s);
+    MillContacts contacts = prepare_contacts(s);
+    const TimeStepAdvice advice = contacts.time_steps;
     if (dt >= advice.critical) {
       plan.push_back(
           {dt,
@@ -96,7 +97,7 @@ std::vector<ConvergenceRow> mill_convergence(const std::optional<std::string>& s
                     dt > advice.recommended
                         ? fmt::format("above the recommended {:.3g} s", advice.recommended)
                         : std::string(),
-                    std::pair{s, build_mill(s)}});
+                    std::pair{s, build_mill(s, std::move(contacts))}});
   }
   std::vector<StepRun> runs;
   for (const Planned& p : plan) {

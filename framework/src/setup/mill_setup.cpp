@@ -18,9 +18,15 @@ namespace millsim {
 
 namespace {
 
-ContactModel make_model(const SceneSpec& scene, const PluginChoice& law, const char* table) {
+// The model of one pair class, prepared with the values handed to its law.
+std::shared_ptr<const ContactModel> make_model(const SceneSpec& scene, ImpactPair pair,
+                                               const std::vector<PairRestitution>& restitution) {
+  const bool ball_ball = pair == ImpactPair::ball_ball;
+  const char* table = ball_ball ? "contact" : "contact.ball_liner";
   try {
-    return ContactModel(law.plugin, law.values);
+    return std::make_shared<const ContactModel>(
+        (ball_ball ? scene.contact : scene.ball_liner_contact).plugin,
+        law_input(scene, pair, restitution));
   } catch (const PluginError& e) {
     const std::string key = std::string(table) + ".law";
     throw SceneError(scene.place(key), key, e.what());
@@ -104,11 +110,8 @@ double check_run_size(const SceneSpec& scene, double mill_area) {
   return balls * steps;
 }
 
-} // namespace
-
-TimeStepAdvice time_step_advice(const SceneSpec& scene) {
-  const ContactModel ball_ball = make_model(scene, scene.contact, "contact");
-  const ContactModel ball_liner = make_model(scene, scene.ball_liner_contact, "contact.ball_liner");
+TimeStepAdvice time_step_advice(const SceneSpec& scene, const ContactModel& ball_ball,
+                                const ContactModel& ball_liner) {
   double d_min = scene.charge.sizes.front().diameter;
   for (const auto& s : scene.charge.sizes)
     d_min = std::min(d_min, s.diameter);
@@ -129,14 +132,31 @@ TimeStepAdvice time_step_advice(const SceneSpec& scene) {
   return a;
 }
 
-MillModel build_mill(const SceneSpec& requested) {
+} // namespace
+
+MillContacts prepare_contacts(const SceneSpec& scene) {
+  MillContacts c;
+  c.restitution = realise_restitution(scene);
+  c.ball_ball = make_model(scene, ImpactPair::ball_ball, c.restitution);
+  c.ball_liner = make_model(scene, ImpactPair::ball_liner, c.restitution);
+  c.time_steps = time_step_advice(scene, *c.ball_ball, *c.ball_liner);
+  return c;
+}
+
+MillModel build_mill(const SceneSpec& scene) {
+  // The run's size is checked before the contacts are calibrated: a cheap refusal first.
+  const double radius = 0.5 * scene.mill_diameter;
+  check_run_size(scene, std::numbers::pi * radius * radius);
+  return build_mill(scene, prepare_contacts(scene));
+}
+
+MillModel build_mill(const SceneSpec& scene, MillContacts contacts) {
   MillModel model;
-  SceneSpec scene = requested;
   const double radius = 0.5 * scene.mill_diameter;
   const double mill_area = std::numbers::pi * radius * radius;
   model.particle_steps = check_run_size(scene, mill_area);
-  model.restitution = realise_restitution(scene);
-  model.time_steps = time_step_advice(scene);
+  model.restitution = std::move(contacts.restitution);
+  model.time_steps = contacts.time_steps;
   if (scene.time_step >= model.time_steps.critical) {
     std::ostringstream msg;
     msg << "time step " << scene.time_step << " s is unstable for this law and the lightest ball: "
@@ -180,10 +200,8 @@ MillModel build_mill(const SceneSpec& requested) {
   } catch (const std::runtime_error& e) {
     throw SceneError(scene.place("charge.filling"), "charge.filling", e.what());
   }
-  model.setup.ball_ball =
-      std::make_shared<const ContactModel>(make_model(scene, scene.contact, "contact"));
-  model.setup.ball_liner = std::make_shared<const ContactModel>(
-      make_model(scene, scene.ball_liner_contact, "contact.ball_liner"));
+  model.setup.ball_ball = std::move(contacts.ball_ball);
+  model.setup.ball_liner = std::move(contacts.ball_liner);
   model.setup.time_step = scene.time_step;
   model.setup.gravity = {0.0, -standard_gravity};
 

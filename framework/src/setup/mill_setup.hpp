@@ -7,6 +7,7 @@
 #include "core/mill_run.hpp"
 #include "scene/scene.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace millsim {
@@ -18,10 +19,23 @@ struct TimeStepAdvice {
   static constexpr double steps_per_contact = 30.0;
 };
 
-// Time scales of the scene's ball-ball law for its lightest ball against another and of its
-// ball-liner law for that ball against the liner, at the speed of a ball falling across the
-// mill, sqrt(2 g D).
-TimeStepAdvice time_step_advice(const SceneSpec& scene);
+// The pair classes' contact models, each prepared once with the values handed to its law (the
+// scene's, with a calibrated input in place of a flagged restitution), and the time steps
+// they allow.
+struct MillContacts {
+  std::shared_ptr<const ContactModel> ball_ball;
+  std::shared_ptr<const ContactModel> ball_liner;
+  std::vector<PairRestitution> restitution; // start-up calibration, per pair class
+  // Time scales of the ball-ball law for the scene's lightest ball against another and of the
+  // ball-liner law for that ball against the liner, at the speed of a ball falling across the
+  // mill, sqrt(2 g D).
+  TimeStepAdvice time_steps;
+};
+
+// Calibrates the scene's flagged restitutions (realise_restitution), prepares the two models
+// and reads their time scales. Throws SceneError naming the key when a law refuses its values,
+// a restitution cannot be realised or a law's time scales are not positive finite numbers.
+MillContacts prepare_contacts(const SceneSpec& scene);
 
 struct MillModel {
   EngineSetup setup;
@@ -41,9 +55,12 @@ struct MillModel {
 inline double mill_kw_per_slice_w(double mass_scale) { return mass_scale / 1000.0; }
 
 // Builds the liner and the charge (placed at random, reproducible from run.seed), with the
-// contact laws' restitution calibrated to be realised (realise_restitution). Throws
-// SceneError when the time step is unstable, a restitution cannot be realised or the
-// charge does not fit.
-MillModel build_mill(const SceneSpec& requested);
+// contact laws' restitution calibrated to be realised (prepare_contacts). Throws SceneError
+// when the run is too large, the time step is unstable, a restitution cannot be realised or
+// the charge does not fit.
+MillModel build_mill(const SceneSpec& scene);
+
+// The same with the scene's contacts already prepared (prepare_contacts of this scene).
+MillModel build_mill(const SceneSpec& scene, MillContacts contacts);
 
 } // namespace millsim
