@@ -43,19 +43,20 @@ endfunction()
 # The plugin host: finds, checks and loads contact laws and liner geometries.
 millsim_room(plugins
   SOURCES src/plugins/plugin_registry.cpp src/plugins/elf_symbols.cpp src/plugins/contact_model.cpp
+          src/plugins/geometry_outline.cpp
   PUBLIC millsim::plugin_api
   PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS})
 
 # Statistics of a series: overlapping batch means and their interval.
 millsim_room(stats SOURCES src/stats/batch_means.cpp PRIVATE Boost::headers)
 
-# Files written so that a reader never sees half of one.
-millsim_room(io SOURCES src/io/atomic_file.cpp)
+# Files written so that a reader never sees half of one; numbers as text that reads back exactly.
+millsim_room(io SOURCES src/io/atomic_file.cpp src/io/number_text.cpp PRIVATE fmt::fmt)
 
 # The engine: balls, liner, contact detection, forces, integration, the energy ledger.
 millsim_room(core
   SOURCES src/core/outline.cpp src/core/liner.cpp src/core/outline_check.cpp src/core/cell_grid.cpp
-          src/core/engine.cpp src/core/charge.cpp src/core/mill_run.cpp src/core/energy_watch.cpp
+          src/core/engine.cpp src/core/charge.cpp src/core/run_schedule.cpp src/core/energy_watch.cpp
   ROOMS plugins stats
   PUBLIC Eigen3::Eigen)
 
@@ -128,7 +129,7 @@ millsim_room(output
 
 # The run protocol: a scene to its power figures, checkpoints, convergence runs.
 millsim_room(run
-  SOURCES src/run/simulation.cpp src/run/convergence.cpp src/run/checkpoint.cpp
+  SOURCES src/run/mill_run.cpp src/run/simulation.cpp src/run/convergence.cpp src/run/checkpoint.cpp
   ROOMS output setup scene core
   PRIVATE fmt::fmt)
 target_compile_definitions(millsim_run PRIVATE MILLSIM_VERSION="${PROJECT_VERSION}")

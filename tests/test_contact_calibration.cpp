@@ -6,6 +6,7 @@
 #include "calibrate/reference_impact.hpp"
 #include "cli_support.hpp"
 #include "calibrate/stiffness_calibration.hpp"
+#include "output/summary.hpp"
 #include "setup/mill_setup.hpp"
 #include "scene_test_support.hpp"
 #include "test_support.hpp"

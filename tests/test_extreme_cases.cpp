@@ -3,7 +3,7 @@
 // 1000, 20 m/s impacts, a standing and a centrifuging mill, 5 % and 50 % filling, and time
 // steps just under and just over the critical one.
 #include "core/energy_watch.hpp"
-#include "core/mill_run.hpp"
+#include "run/mill_run.hpp"
 #include "output/power_figures.hpp"
 #include "run/simulation.hpp"
 #include "setup/mill_setup.hpp"

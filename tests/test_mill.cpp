@@ -3,7 +3,7 @@
 #include "stats/batch_means.hpp"
 #include "core/cell_grid.hpp"
 #include "core/charge.hpp"
-#include "core/mill_run.hpp"
+#include "run/mill_run.hpp"
 #include "output/power_figures.hpp"
 #include "run/checkpoint.hpp"
 #include "run/simulation.hpp"

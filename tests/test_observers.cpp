@@ -1,7 +1,7 @@
 // Observers (observe/): the impact spectra and the wear map account for exactly the energy
 // the ledger books; toe, shoulder and centre of gravity come out of synthetic occupancy
 // fields with known angles; the engine's hook shows every contact of the step.
-#include "core/mill_run.hpp"
+#include "run/mill_run.hpp"
 #include "observe/charge_profile.hpp"
 #include "observe/impact_spectra.hpp"
 #include "observe/liner_period.hpp"

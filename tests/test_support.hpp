@@ -5,6 +5,7 @@
 #include "core/balls.hpp"
 #include "core/engine.hpp"
 #include "plugins/contact_model.hpp"
+#include "plugins/geometry_outline.hpp"
 #include "plugins/plugin_registry.hpp"
 
 #include <millsim/plugin_api.h>

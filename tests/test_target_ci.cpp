@@ -2,7 +2,7 @@
 // half-width is within the target (and at least target_ci_min_revolutions are measured);
 // the revolutions it has are those of the same run without a target.
 #include "stats/batch_means.hpp"
-#include "core/mill_run.hpp"
+#include "run/mill_run.hpp"
 #include "output/power_figures.hpp"
 #include "run/simulation.hpp"
 #include "setup/mill_setup.hpp"

@@ -65,22 +65,4 @@ std::vector<double> law_input(const SceneSpec& scene, ImpactPair pair,
   return values;
 }
 
-toml::table restitution_summary(const std::vector<PairRestitution>& pairs) {
-  toml::table t;
-  for (const PairRestitution& p : pairs) {
-    const RestitutionCalibration& c = p.calibration;
-    t.insert(std::string(impact_pair_name(p.pair)),
-             toml::table{{"law", p.law},
-                         {"parameter", c.parameter},
-                         {"target", c.target},
-                         {"input", c.input},
-                         {"realised", c.realised},
-                         {"impact_velocity_m_s", p.impact_velocity},
-                         {"ball_diameter_m", p.ball_diameter},
-                         {"integrator", c.integrator},
-                         {"impacts", c.impacts}});
-  }
-  return t;
-}
-
 } // namespace millsim

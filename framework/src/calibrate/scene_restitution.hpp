@@ -13,8 +13,6 @@
 #include "calibrate/restitution_calibration.hpp"
 #include "scene/scene.hpp"
 
-#include <toml++/toml.h>
-
 #include <vector>
 
 namespace millsim {
@@ -39,8 +37,5 @@ std::vector<PairRestitution> realise_restitution(const SceneSpec& scene);
 // holds one for it) in place of the requested restitution.
 std::vector<double> law_input(const SceneSpec& scene, ImpactPair pair,
                               const std::vector<PairRestitution>& pairs);
-
-// The summary.json block: per pair class the target, the input used and the realised value.
-toml::table restitution_summary(const std::vector<PairRestitution>& pairs);
 
 } // namespace millsim

@@ -11,7 +11,7 @@
 #include "output/output_lock.hpp"
 #include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
-#include "study/toml_text.hpp"
+#include "io/number_text.hpp"
 
 #include <fmt/format.h>
 

@@ -10,7 +10,7 @@
 #include "output/summary.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_reader.hpp"
-#include "study/toml_text.hpp"
+#include "io/number_text.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

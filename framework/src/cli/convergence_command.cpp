@@ -7,10 +7,10 @@
 #include "cli/time_step_warning.hpp"
 #include "draw/line_plot.hpp"
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 #include "output/output_lock.hpp"
 #include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
-#include "study/toml_text.hpp"
 
 #include <fmt/format.h>
 

@@ -1,7 +1,7 @@
 // Progress of a long run on the terminal: simulated time, revolutions, running power, ETA.
 #pragma once
 
-#include "core/mill_run.hpp"
+#include "run/mill_run.hpp"
 
 #include <chrono>
 #include <cstdio>

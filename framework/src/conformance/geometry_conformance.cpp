@@ -3,7 +3,7 @@
 #include "conformance/outline_samples.hpp"
 #include "core/liner.hpp"
 #include "core/outline_check.hpp"
-#include "plugins/contact_model.hpp"
+#include "plugins/geometry_outline.hpp"
 
 #include <fmt/format.h>
 

@@ -2,7 +2,7 @@
 // revolution ends, so an interrupted run keeps every finished row and never a torn one.
 #pragma once
 
-#include "core/mill_run.hpp"
+#include "core/run_schedule.hpp"
 
 #include <filesystem>
 #include <string>

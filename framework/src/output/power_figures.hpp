@@ -3,7 +3,7 @@
 
 #include "stats/batch_means.hpp"
 #include "core/energy_ledger.hpp"
-#include "core/mill_run.hpp"
+#include "core/run_schedule.hpp"
 
 #include <array>
 #include <vector>

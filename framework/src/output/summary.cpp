@@ -11,6 +11,24 @@
 
 namespace millsim {
 
+toml::table restitution_summary(const std::vector<PairRestitution>& pairs) {
+  toml::table t;
+  for (const PairRestitution& p : pairs) {
+    const RestitutionCalibration& c = p.calibration;
+    t.insert(std::string(impact_pair_name(p.pair)),
+             toml::table{{"law", p.law},
+                         {"parameter", c.parameter},
+                         {"target", c.target},
+                         {"input", c.input},
+                         {"realised", c.realised},
+                         {"impact_velocity_m_s", p.impact_velocity},
+                         {"ball_diameter_m", p.ball_diameter},
+                         {"integrator", c.integrator},
+                         {"impacts", c.impacts}});
+  }
+  return t;
+}
+
 toml::table summary_table(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,
                           const RunTiming& timing) {
   const double kw = mill_kw_per_slice_w(model.mass_scale);

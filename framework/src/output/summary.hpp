@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace millsim {
 
@@ -23,6 +24,10 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
                           const RunTiming& timing);
 
 std::string summary_json(const toml::table& summary);
+
+// summary.json's `restitution` block: per pair class the target, the value handed to the law
+// and the realised restitution of the start-up calibration.
+toml::table restitution_summary(const std::vector<PairRestitution>& pairs);
 
 // A short table for the terminal.
 std::string summary_text(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,

@@ -31,8 +31,4 @@ private:
   std::vector<double> prepared_;
 };
 
-// The liner outline a geometry plugin builds for a shell of radius `shell_radius` [m].
-std::vector<millsim_primitive>
-build_outline(const Plugin& geometry, const std::vector<double>& values, double shell_radius);
-
 } // namespace millsim

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "core/engine.hpp"
-#include "core/mill_run.hpp"
+#include "run/mill_run.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -2,7 +2,7 @@
 // calibration share.
 #pragma once
 
-#include "core/mill_run.hpp"
+#include "run/mill_run.hpp"
 #include "output/power_figures.hpp"
 #include "output/summary.hpp"
 #include "setup/mill_setup.hpp"

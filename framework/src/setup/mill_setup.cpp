@@ -3,6 +3,7 @@
 #include "core/constants.hpp"
 #include "core/outline_check.hpp"
 #include "plugins/contact_model.hpp"
+#include "plugins/geometry_outline.hpp"
 #include "scene/resource_limits.hpp"
 #include "scene/scene_error.hpp"
 

@@ -4,7 +4,7 @@
 
 #include "calibrate/scene_restitution.hpp"
 #include "core/engine.hpp"
-#include "core/mill_run.hpp"
+#include "core/run_schedule.hpp"
 #include "scene/scene.hpp"
 
 #include <memory>

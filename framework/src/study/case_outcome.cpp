@@ -1,9 +1,9 @@
 #include "study/case_outcome.hpp"
 
-#include "core/mill_run.hpp"
+#include "core/engine.hpp"
+#include "io/number_text.hpp"
 #include "output/summary.hpp"
 #include "run/simulation.hpp"
-#include "study/toml_text.hpp"
 
 #include <fmt/format.h>
 

@@ -1,7 +1,7 @@
 #include "study/results_csv.hpp"
 
 #include "formulas/scene_formulas.hpp"
-#include "study/toml_text.hpp"
+#include "io/number_text.hpp"
 
 #include <fmt/format.h>
 

@@ -1,5 +1,6 @@
 #include "study/study_spec.hpp"
 
+#include "io/number_text.hpp"
 #include "scene/input_file.hpp"
 #include "scene/resource_limits.hpp"
 

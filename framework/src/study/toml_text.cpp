@@ -1,15 +1,13 @@
 #include "study/toml_text.hpp"
 
+#include "io/number_text.hpp"
+
 #include <fmt/format.h>
 
 #include <sstream>
 #include <stdexcept>
 
 namespace millsim {
-
-std::string exact_number_text(double x) {
-  return fmt::format("{}", x); // fmt's default is the shortest round-trip form
-}
 
 std::string toml_value_text(const toml::node& node) {
   if (const auto* f = node.as_floating_point()) return exact_number_text(f->get());

@@ -12,7 +12,4 @@ namespace millsim {
 // bracketed; inline tables braced (a table value replaces a whole scene table).
 std::string toml_value_text(const toml::node& node);
 
-// The shortest decimal text that reads back as exactly `x`.
-std::string exact_number_text(double x);
-
 } // namespace millsim

@@ -1,8 +1,8 @@
 #include "uncertainty/joint_fit_report.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 #include "output/summary.hpp"
-#include "study/toml_text.hpp"
 
 #include <fmt/format.h>
 

@@ -2,10 +2,10 @@
 
 #include "formulas/scene_formulas.hpp"
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 #include "output/summary.hpp"
 #include "draw/line_plot.hpp"
 #include "study/results_csv.hpp"
-#include "study/toml_text.hpp"
 
 #include <fmt/format.h>
 

@@ -1,5 +1,6 @@
 #include "uncertainty/uncertain_inputs.hpp"
 
+#include "io/number_text.hpp"
 #include "scene/table_reader.hpp"
 #include "study/toml_text.hpp"
 

@@ -1,8 +1,8 @@
 #include "uncertainty/validation_report.hpp"
 
 #include "draw/line_plot.hpp"
+#include "io/number_text.hpp"
 #include "study/results_csv.hpp"
-#include "study/toml_text.hpp"
 
 #include <fmt/format.h>
 

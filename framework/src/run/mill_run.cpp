@@ -1,7 +1,7 @@
-#include "core/mill_run.hpp"
+#include "run/mill_run.hpp"
 
-#include "stats/batch_means.hpp"
 #include "core/energy_watch.hpp"
+#include "stats/batch_means.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -48,13 +48,6 @@ void end_part(const Engine& engine, RunState& state) {
 }
 
 } // namespace
-
-// Revolution `rev` ends at the step nearest to rev whole turns after turning started.
-uint64_t revolution_end_step(const RunSchedule& s, double dt, int rev) {
-  const auto settle_steps = static_cast<uint64_t>(std::llround(s.settle_time / dt));
-  const double revolution_time = 2.0 * std::numbers::pi / s.mill_omega;
-  return settle_steps + static_cast<uint64_t>(std::llround(rev * revolution_time / dt));
-}
 
 RunOutcome run_mill(Engine& engine, const RunSchedule& s, RunState& state,
                     const RunControl& control) {
