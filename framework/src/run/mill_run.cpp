@@ -47,94 +47,133 @@ void end_part(const Engine& engine, RunState& state) {
   start_part(engine, state);
 }
 
+// One call of run_mill: the schedule's step counts, the energy watch, the timed look and
+// the progress report, shared by the settling and the turning.
+class MillRun {
+public:
+  MillRun(Engine& engine, const RunSchedule& s, RunState& state, const RunControl& control)
+      : engine_(engine), s_(s), state_(state), control_(control), dt_(engine.time_step()),
+        settle_steps_(static_cast<uint64_t>(std::llround(s.settle_time / dt_))),
+        total_revolutions_(s.settle_revolutions + s.revolutions),
+        end_time_(static_cast<double>(settle_steps_) * dt_ +
+                  total_revolutions_ * (2.0 * std::numbers::pi / s.mill_omega)),
+        energy_(engine),
+        next_look_(control.timed.call ? control.timed.first
+                                      : std::numeric_limits<double>::infinity()) {
+    if (revolution_end(1) - revolution_end(0) < static_cast<uint64_t>(parts_per_revolution))
+      throw std::invalid_argument("a revolution must take at least parts_per_revolution = " +
+                                  std::to_string(parts_per_revolution) + " time steps");
+  }
+
+  // With the mill standing, up to settle_steps_; false when stopped.
+  bool settle() {
+    if (engine_.steps() < settle_steps_) engine_.set_mill_speed(0.0);
+    if (engine_.steps() == 0) look();
+    while (engine_.steps() < settle_steps_) {
+      engine_.step();
+      look();
+      if (engine_.steps() % check_interval == 0) {
+        check(engine_, energy_);
+        report(0, false);
+      }
+      if (stop_requested()) return false;
+    }
+    check(engine_, energy_);
+    return true;
+  }
+
+  // Turning, the revolutions not yet recorded.
+  RunOutcome turn() {
+    engine_.set_mill_speed(s_.mill_omega);
+    if (power_precise_enough(s_, state_.revolutions)) return RunOutcome::finished; // resumed
+    for (int rev = static_cast<int>(state_.revolutions.size()) + 1; rev <= total_revolutions_;
+         ++rev) {
+      if (!revolution(rev)) return RunOutcome::stopped;
+      if (power_precise_enough(s_, state_.revolutions)) return RunOutcome::finished;
+      if (rev < total_revolutions_ && stop_requested()) return RunOutcome::stopped;
+    }
+    return RunOutcome::finished;
+  }
+
+private:
+  uint64_t revolution_end(int rev) const { return revolution_end_step(s_, dt_, rev); }
+  // Step at which part `k` (1-based) of revolution `rev` ends.
+  uint64_t part_end(int rev, int k) const {
+    const uint64_t begin = revolution_end(rev - 1);
+    return begin + (revolution_end(rev) - begin) * k / parts_per_revolution;
+  }
+  bool stop_requested() const { return control_.should_stop && control_.should_stop(); }
+  void look() {
+    if (engine_.time() >= next_look_) next_look_ = control_.timed.call(engine_);
+  }
+  void report(int revolutions_done, bool turning) const {
+    if (control_.progress)
+      control_.progress({engine_.time(), end_time_, revolutions_done, turning});
+  }
+
+  // Revolution `rev` from its start or from where a resumed run stands; false when stopped
+  // before its end.
+  bool revolution(int rev) {
+    if (engine_.steps() == revolution_end(rev - 1)) { // starting it, not resuming it
+      state_.revolution_start_ledger = engine_.ledger();
+      state_.revolution_start_time = engine_.time();
+      state_.overlap_ratio = 0.0;
+      state_.parts_done = 0;
+      start_part(engine_, state_);
+    }
+    const uint64_t end = revolution_end(rev);
+    uint64_t next_part_end = part_end(rev, state_.parts_done + 1);
+    while (engine_.steps() < end) {
+      engine_.step();
+      look();
+      if (engine_.steps() == next_part_end) {
+        end_part(engine_, state_);
+        next_part_end = part_end(rev, state_.parts_done + 1);
+      }
+      if (engine_.steps() % check_interval == 0) {
+        check(engine_, energy_);
+        state_.overlap_ratio = std::max(state_.overlap_ratio, engine_.take_max_overlap_ratio());
+        report(rev - 1, true);
+      }
+      if (engine_.steps() < end && stop_requested()) return false;
+    }
+    check(engine_, energy_);
+    state_.overlap_ratio = std::max(state_.overlap_ratio, engine_.take_max_overlap_ratio());
+    const RevolutionRecord record{rev,
+                                  rev > s_.settle_revolutions,
+                                  state_.revolution_start_time,
+                                  engine_.time(),
+                                  engine_.ledger() - state_.revolution_start_ledger,
+                                  state_.overlap_ratio,
+                                  state_.parts};
+    state_.revolutions.push_back(record);
+    state_.parts_done = 0;
+    if (control_.revolution) control_.revolution(record);
+    if (control_.revolution_state) control_.revolution_state(state_);
+    return true;
+  }
+
+  Engine& engine_;
+  const RunSchedule& s_;
+  RunState& state_;
+  const RunControl& control_;
+  const double dt_;
+  const uint64_t settle_steps_;
+  const int total_revolutions_;
+  const double end_time_;
+  // The energy balance is watched from where this call starts (a resumed run: from the
+  // resume point).
+  const EnergyWatch energy_;
+  double next_look_;
+};
+
 } // namespace
 
 RunOutcome run_mill(Engine& engine, const RunSchedule& s, RunState& state,
                     const RunControl& control) {
-  const double dt = engine.time_step();
-  const auto settle_steps = static_cast<uint64_t>(std::llround(s.settle_time / dt));
-  const double revolution_time = 2.0 * std::numbers::pi / s.mill_omega;
-  const int total_revolutions = s.settle_revolutions + s.revolutions;
-  const double end_time =
-      static_cast<double>(settle_steps) * dt + total_revolutions * revolution_time;
-  auto revolution_end = [&](int rev) { return revolution_end_step(s, dt, rev); };
-  // Step at which part `k` (1-based) of revolution `rev` ends.
-  auto part_end = [&](int rev, int k) {
-    const uint64_t begin = revolution_end(rev - 1);
-    return begin + (revolution_end(rev) - begin) * k / parts_per_revolution;
-  };
-  if (revolution_end(1) - revolution_end(0) < static_cast<uint64_t>(parts_per_revolution))
-    throw std::invalid_argument("a revolution must take at least parts_per_revolution = " +
-                                std::to_string(parts_per_revolution) + " time steps");
-  // The energy balance is watched from where this call starts (a resumed run: from the
-  // resume point).
-  const EnergyWatch energy(engine);
-  auto stop_requested = [&] { return control.should_stop && control.should_stop(); };
-  double next_look =
-      control.timed.call ? control.timed.first : std::numeric_limits<double>::infinity();
-  auto look = [&] {
-    if (engine.time() >= next_look) next_look = control.timed.call(engine);
-  };
-  auto report = [&](int revolutions_done, bool turning) {
-    if (control.progress) control.progress({engine.time(), end_time, revolutions_done, turning});
-  };
-
-  if (engine.steps() < settle_steps) engine.set_mill_speed(0.0);
-  if (engine.steps() == 0) look();
-  while (engine.steps() < settle_steps) {
-    engine.step();
-    look();
-    if (engine.steps() % check_interval == 0) {
-      check(engine, energy);
-      report(0, false);
-    }
-    if (stop_requested()) return RunOutcome::stopped;
-  }
-  check(engine, energy);
-
-  engine.set_mill_speed(s.mill_omega);
-  if (power_precise_enough(s, state.revolutions)) return RunOutcome::finished; // resumed
-  for (int rev = static_cast<int>(state.revolutions.size()) + 1; rev <= total_revolutions; ++rev) {
-    if (engine.steps() == revolution_end(rev - 1)) { // starting it, not resuming it
-      state.revolution_start_ledger = engine.ledger();
-      state.revolution_start_time = engine.time();
-      state.overlap_ratio = 0.0;
-      state.parts_done = 0;
-      start_part(engine, state);
-    }
-    const uint64_t end = revolution_end(rev);
-    uint64_t next_part_end = part_end(rev, state.parts_done + 1);
-    while (engine.steps() < end) {
-      engine.step();
-      look();
-      if (engine.steps() == next_part_end) {
-        end_part(engine, state);
-        next_part_end = part_end(rev, state.parts_done + 1);
-      }
-      if (engine.steps() % check_interval == 0) {
-        check(engine, energy);
-        state.overlap_ratio = std::max(state.overlap_ratio, engine.take_max_overlap_ratio());
-        report(rev - 1, true);
-      }
-      if (engine.steps() < end && stop_requested()) return RunOutcome::stopped;
-    }
-    check(engine, energy);
-    state.overlap_ratio = std::max(state.overlap_ratio, engine.take_max_overlap_ratio());
-    const RevolutionRecord record{rev,
-                                  rev > s.settle_revolutions,
-                                  state.revolution_start_time,
-                                  engine.time(),
-                                  engine.ledger() - state.revolution_start_ledger,
-                                  state.overlap_ratio,
-                                  state.parts};
-    state.revolutions.push_back(record);
-    state.parts_done = 0;
-    if (control.revolution) control.revolution(record);
-    if (control.revolution_state) control.revolution_state(state);
-    if (power_precise_enough(s, state.revolutions)) return RunOutcome::finished;
-    if (rev < total_revolutions && stop_requested()) return RunOutcome::stopped;
-  }
-  return RunOutcome::finished;
+  MillRun run(engine, s, state, control);
+  if (!run.settle()) return RunOutcome::stopped;
+  return run.turn();
 }
 
 } // namespace millsim

@@ -268,23 +268,26 @@ void apply_override(toml::table& scene, std::string_view assignment) {
       [&](auto&& node) { table->insert_or_assign(parts.back(), std::move(node)); });
 }
 
-SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
-                        const fs::path& base_dir) {
-  reject_unknown_tables(scene, source);
-  SceneSpec s;
-  s.source = source;
-  toml::table& resolved = s.resolved;
-  auto section = [&](std::string_view name) -> toml::table& {
-    return *resolved.insert(name, toml::table{}).first->second.as_table();
-  };
-  const Bounds positive{0.0, std::numeric_limits<double>::infinity(), true, false};
+namespace {
 
-  toml::table& plugins_out = section("plugins");
-  s.plugin_paths = read_plugin_paths(sub_table(scene, "plugins", source), source, base_dir,
-                                     plugins_out, s.places);
-  PluginRegistry registry(PluginRegistry::standard_search_path(s.plugin_paths));
+// The tables of one scene file, read into `s` and resolved into s.resolved.
+struct SceneTables {
+  const toml::table& scene;
+  const std::string& source;
+  SceneSpec& s;
 
-  TableReader mill(sub_table(scene, "mill", source), "mill", source, section("mill"), s.places);
+  toml::table& section(std::string_view name) {
+    return *s.resolved.insert(name, toml::table{}).first->second.as_table();
+  }
+  TableReader reader(std::string_view name) {
+    return TableReader(sub_table(scene, name, source), std::string(name), source, section(name),
+                       s.places);
+  }
+};
+
+void read_mill(SceneTables& t) {
+  SceneSpec& s = t.s;
+  TableReader mill = t.reader("mill");
   // Upper bounds far beyond any real mill keep every derived figure (masses, energies, the
   // power of the whole mill) finite.
   s.mill_diameter =
@@ -308,8 +311,11 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
     mill.resolve("rpm", s.mill_rpm);
   }
   mill.reject_unknown();
+}
 
-  TableReader liner(sub_table(scene, "liner", source), "liner", source, section("liner"), s.places);
+void read_liner(SceneTables& t, const fs::path& base_dir, PluginRegistry& registry) {
+  SceneSpec& s = t.s;
+  TableReader liner = t.reader("liner");
   // "profile" is the host's own geometry: an outline from a file, which no plugin can read
   // through ABI v1's double-only parameters.
   const toml::node* geometry = liner.has("geometry") ? liner.node("geometry") : nullptr;
@@ -324,9 +330,11 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
     s.liner = read_plugin(liner, "geometry", std::nullopt, MILLSIM_KIND_GEOMETRY, registry);
   }
   liner.reject_unknown();
+}
 
-  TableReader charge(sub_table(scene, "charge", source), "charge", source, section("charge"),
-                     s.places);
+void read_charge(SceneTables& t) {
+  SceneSpec& s = t.s;
+  TableReader charge = t.reader("charge");
   s.charge.filling = charge.number("filling", std::nullopt, {0.0, 0.9, true, false}, "1");
   s.charge.sizes = read_sizes(charge);
   s.charge.density = charge.number("density", 7850.0, {0.0, max_density, true, false}, "kg/m^3");
@@ -340,24 +348,31 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
                        "a ball diameter must be less than half the mill diameter");
   }
   charge.reject_unknown();
+}
 
-  toml::table& contact_out = section("contact");
-  const toml::table* contact_in = sub_table(scene, "contact", source);
-  TableReader contact(contact_in, "contact", source, contact_out, s.places);
+void read_contact(SceneTables& t, PluginRegistry& registry) {
+  SceneSpec& s = t.s;
+  toml::table& contact_out = t.section("contact");
+  TableReader contact(sub_table(t.scene, "contact", t.source), "contact", t.source, contact_out,
+                      s.places);
   s.contact =
       read_plugin(contact, "law", "linear_spring_dashpot", MILLSIM_KIND_CONTACT_LAW, registry);
   const toml::node* ball_liner_in = contact.node("ball_liner");
   if (ball_liner_in != nullptr && !ball_liner_in->is_table())
-    throw SceneError(place_of(*ball_liner_in, source), "contact.ball_liner",
+    throw SceneError(place_of(*ball_liner_in, t.source), "contact.ball_liner",
                      "expected a table [contact.ball_liner]");
   TableReader ball_liner(
-      ball_liner_in ? ball_liner_in->as_table() : nullptr, "contact.ball_liner", source,
+      ball_liner_in ? ball_liner_in->as_table() : nullptr, "contact.ball_liner", t.source,
       *contact_out.insert("ball_liner", toml::table{}).first->second.as_table(), s.places);
   s.ball_liner_contact = read_ball_liner(contact, ball_liner, s.contact, registry);
   ball_liner.reject_unknown();
   contact.reject_unknown();
+}
 
-  TableReader run(sub_table(scene, "run", source), "run", source, section("run"), s.places);
+void read_run(SceneTables& t) {
+  SceneSpec& s = t.s;
+  TableReader run = t.reader("run");
+  const Bounds positive{0.0, std::numeric_limits<double>::infinity(), true, false};
   s.time_step = run.number("time_step", 1e-5, positive, "s");
   s.revolutions = static_cast<int>(run.integer("revolutions", 10, {2, 1e6}));
   s.settle_revolutions = static_cast<int>(run.integer("settle_revolutions", 2, {0, 1e6}));
@@ -368,9 +383,25 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
   s.settle_time = run.number("settle_time", settle_default, {0.0, 1e6}, "s");
   s.seed = static_cast<uint64_t>(run.integer("seed", 1, {0, 9.2e18}));
   run.reject_unknown();
+}
 
-  TableReader output(sub_table(scene, "output", source), "output", source, section("output"),
-                     s.places);
+} // namespace
+
+SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
+                        const fs::path& base_dir) {
+  reject_unknown_tables(scene, source);
+  SceneSpec s;
+  s.source = source;
+  SceneTables t{scene, source, s};
+  s.plugin_paths = read_plugin_paths(sub_table(scene, "plugins", source), source, base_dir,
+                                     t.section("plugins"), s.places);
+  PluginRegistry registry(PluginRegistry::standard_search_path(s.plugin_paths));
+  read_mill(t);
+  read_liner(t, base_dir, registry);
+  read_charge(t);
+  read_contact(t, registry);
+  read_run(t);
+  TableReader output = t.reader("output");
   read_output(output, s.output);
   output.reject_unknown();
   return s;
