@@ -8,10 +8,10 @@
 #include "cli/number_checks.hpp"
 #include "core/engine.hpp"
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 #include "output/output_lock.hpp"
 #include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
-#include "io/number_text.hpp"
 
 #include <fmt/format.h>
 
@@ -53,6 +53,212 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The law's values after the optional stiffness fit, and the restitution input that realises
+// the requested restitution with them.
+struct LawFit {
+  std::vector<double> values; // the scene's, with the fitted parameter
+  std::optional<ParameterCalibration> fit;
+  std::optional<size_t> e_index; // the flagged restitution parameter
+  std::optional<RestitutionCalibration> restitution;
+  // The values handed to the law: `values` with the restitution input.
+  std::vector<double> law_input() const {
+    std::vector<double> used = values;
+    if (restitution) used[*e_index] = restitution->input;
+    return used;
+  }
+};
+
+// Fits the named (or stiffness) parameter to the target overlap or contact time, when one is
+// given, then calibrates the restitution. Returns nullopt after saying why on stderr.
+std::optional<LawFit> fit_law(const CalibrateContactOptions& o, const PluginHandle& law,
+                              const std::vector<double>& values, const ImpactCase& impact,
+                              bool cvode) {
+  LawFit f{values, {}, restitution_parameter(*law), {}};
+  try {
+    if (o.target_overlap || o.target_contact_time) {
+      const auto index = target_parameter(*law, o.parameter);
+      if (!index) {
+        fmt::print(stderr, "millsim: the law '{}' has no parameter {}; it has: {}\n",
+                   law->name(), o.parameter.empty() ? "normal_stiffness or youngs_modulus (name one "
+                                                      "with --parameter)"
+                                                    : "'" + o.parameter + "'",
+                   parameter_list(*law));
+        return std::nullopt;
+      }
+      const ImpactTarget kind =
+          o.target_overlap ? ImpactTarget::max_overlap : ImpactTarget::contact_time;
+      f.fit = calibrate_parameter(law, f.values, *index, impact, kind,
+                                  o.target_overlap ? *o.target_overlap : *o.target_contact_time,
+                                  cvode);
+      f.values[*index] = f.fit->value;
+    }
+    if (f.e_index)
+      f.restitution = calibrate_restitution(law, f.values, *f.e_index, impact, cvode);
+  } catch (const InstabilityError&) {
+    throw; // exit code 3, as every command's blow-up
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "millsim: {}\n", e.what());
+    return std::nullopt;
+  }
+  return f;
+}
+
+// The engine's explicit integrator on the same impact at the scene's time step, or why it
+// was not run (`problem`); `blew_up` when it was run and failed.
+struct ExplicitRun {
+  std::optional<ExplicitImpactResult> result;
+  std::string problem;
+  bool blew_up = false;
+};
+
+ExplicitRun run_explicit(const std::shared_ptr<const ContactModel>& model, const ImpactCase& impact,
+                         double dt, double critical) {
+  ExplicitRun run;
+  if (dt >= critical) {
+    run.problem = fmt::format("the scene's time step {:.4g} s is at or above this pair's "
+                              "critical step {:.4g} s",
+                              dt, critical);
+    return run;
+  }
+  try {
+    run.result = explicit_impact(model, impact, dt);
+  } catch (const std::exception& e) {
+    run.problem = e.what();
+    run.blew_up = true;
+  }
+  return run;
+}
+
+// Everything the command found, for its report and contact.json.
+struct ContactReport {
+  const CalibrateContactOptions& o;
+  const Plugin& law;
+  const ImpactCase& impact;
+  const LawFit& fit;
+  const ImpactResult& ref;
+  double solver_wall_s;
+  TimeScales own;        // this pair's
+  TimeStepAdvice advice; // the whole scene's
+  double dt;             // the scene's time step [s]
+  const ExplicitRun& expl;
+};
+
+void print_report(const ContactReport& r) {
+  const ImpactResult& ref = r.ref;
+  fmt::print("{} contact, law {} ({}), ball {:.4g} m, {:.4g} kg, impact at {:.4g} m/s\n", r.o.pair,
+             r.law.name(), r.law.path().string(), 2.0 * r.impact.ball_radius, r.impact.ball_mass,
+             r.impact.speed);
+  if (const auto& fit = r.fit.fit)
+    fmt::print("calibrated {} = {:.10g} (was {:.10g}) for the {} {:.6g} {}\n", fit->parameter,
+               fit->value, fit->initial,
+               fit->target_kind == ImpactTarget::max_overlap ? "largest overlap" : "contact time",
+               fit->target, fit->target_kind == ImpactTarget::max_overlap ? "m" : "s");
+  if (const auto& e = r.fit.restitution)
+    fmt::print("restitution: target {:.8g}, value passed to the law {:.10g}, realised {:.10g}\n",
+               e->target, e->input, ref.restitution);
+  else
+    fmt::print("restitution: realised {:.10g} (the law flags no restitution parameter)\n",
+               ref.restitution);
+  if (ref.reference == "step-refinement")
+    fmt::print("the law's history acts in a normal impact: the reference carries it from step "
+               "to step, refined to pi/{} per step and extrapolated (restitution to {:.2g})\n",
+               ref.refinement_steps, ref.restitution_uncertainty);
+  fmt::print("{} reference ({:.3g} ms, {} force evaluations): contact time {:.6g} s{}, largest "
+             "overlap {:.6g} m = {:.4g} % of the radius\n",
+             ref.integrator, 1e3 * r.solver_wall_s, ref.force_evaluations, ref.contact_time,
+             ref.pulls ? " (the law pulls before separation)" : "", ref.max_overlap,
+             100.0 * ref.max_overlap_fraction);
+  fmt::print("time steps: this pair critical {:.4g} s; scene critical {:.4g} s, recommended "
+             "{:.4g} s (shortest contact / {:.0f})\n",
+             r.own.critical_time_step, r.advice.critical, r.advice.recommended,
+             TimeStepAdvice::steps_per_contact);
+  if (const auto& expl = r.expl.result) {
+    fmt::print("explicit (velocity Verlet, dt {:.4g} s = t_c / {:.1f}): restitution {:.8g} "
+               "(difference {:+.3e}), overlap lasted {:.6g} s ({} steps; reference {:.6g} s), "
+               "largest overlap {:.6g} m (difference {:+.3e} relative)\n",
+               r.dt, ref.contact_time / r.dt, expl->restitution, expl->restitution - ref.restitution,
+               expl->contact_time, expl->steps, ref.overlap_time, expl->max_overlap,
+               expl->max_overlap / ref.max_overlap - 1.0);
+  } else {
+    fmt::print("explicit integrator not run: {}\n", r.expl.problem);
+  }
+}
+
+toml::table contact_json(const ContactReport& r) {
+  const ImpactResult& ref = r.ref;
+  const double target_e =
+      r.fit.e_index ? r.fit.values[*r.fit.e_index] : ref.restitution;
+  toml::table json{
+      {"pair", r.o.pair},
+      {"law", std::string(r.law.name())},
+      {"integrator", ref.integrator},
+      {"reference", ref.reference},
+      {"impact_velocity_m_s", r.impact.speed},
+      {"ball_diameter_m", 2.0 * r.impact.ball_radius},
+      {"m_eff_kg", r.impact.m_eff()},
+      {"r_eff_m", r.impact.r_eff()},
+      {"restitution_target", target_e},
+      {"restitution_realised", ref.restitution},
+      {"contact_time_s", ref.contact_time},
+      {"overlap_time_s", ref.overlap_time},
+      {"force_pulls", ref.pulls},
+      {"max_overlap_m", ref.max_overlap},
+      {"max_overlap_fraction", ref.max_overlap_fraction},
+      {"solver_wall_s", r.solver_wall_s},
+      {"critical_time_step_s", r.own.critical_time_step},
+      {"scene_critical_time_step_s", r.advice.critical},
+      {"scene_recommended_time_step_s", r.advice.recommended},
+      {"time_step_s", r.dt},
+  };
+  if (ref.reference == "step-refinement") {
+    json.insert("refinement_steps_per_contact", ref.refinement_steps);
+    json.insert("restitution_uncertainty", ref.restitution_uncertainty);
+  }
+  if (const auto& e = r.fit.restitution) {
+    json.insert("restitution_parameter", e->parameter);
+    json.insert("restitution_input", e->input);
+  }
+  if (const auto& expl = r.expl.result) {
+    json.insert("restitution_explicit", expl->restitution);
+    json.insert("restitution_difference", expl->restitution - ref.restitution);
+    json.insert("overlap_time_explicit_s", expl->contact_time);
+    json.insert("max_overlap_explicit_m", expl->max_overlap);
+    json.insert("max_overlap_explicit_fraction", expl->max_overlap_fraction);
+    json.insert("max_overlap_difference_relative", expl->max_overlap / ref.max_overlap - 1.0);
+    json.insert("explicit_wall_s", expl->wall_s);
+  } else {
+    json.insert("explicit_not_run", r.expl.problem);
+  }
+  return json;
+}
+
+// calibrated.toml: the scene file as given, with the --set values and the calibrated
+// parameter. The restitution keeps the requested value: the engine realises it at start-up.
+// Returns contact.json's `calibration` block.
+toml::table write_calibrated_scene(const CalibrateContactOptions& o, const std::string& table,
+                                   const ParameterCalibration& fit) {
+  toml::table file = parse_scene_file(o.scene);
+  for (const auto& assignment : o.overrides)
+    apply_override(file, assignment);
+  apply_override(file, table + "." + fit.parameter + "=" + exact_number_text(fit.value));
+  std::ostringstream text;
+  text << "# " << o.scene << " with " << table << "." << fit.parameter
+       << " calibrated by millsim calibrate contact\n"
+       << toml::toml_formatter{file} << '\n';
+  const fs::path scene_out = fs::path(o.output) / "calibrated.toml";
+  write_file_atomically(scene_out, text.str());
+  fmt::print("wrote {}\n", scene_out.string());
+  return toml::table{{"parameter", table + "." + fit.parameter},
+                     {"target_kind",
+                      fit.target_kind == ImpactTarget::max_overlap ? "max_overlap" : "contact_time"},
+                     {"target", fit.target},
+                     {"initial", fit.initial},
+                     {"value", fit.value},
+                     {"achieved", fit.achieved},
+                     {"impacts", fit.impacts},
+                     {"scene", scene_out.string()}};
+}
+
 } // namespace
 
 CLI::App* add_calibrate_contact(CLI::App& calibrate, CalibrateContactOptions& o) {
@@ -83,9 +289,10 @@ CLI::App* add_calibrate_contact(CLI::App& calibrate, CalibrateContactOptions& o)
 }
 
 int calibrate_contact_command(const CalibrateContactOptions& o) {
-  SceneSpec scene = load_scene(o.scene, o.overrides);
+  const SceneSpec scene = load_scene(o.scene, o.overrides);
   const ImpactPair pair = *parse_impact_pair(o.pair);
-  PluginChoice& choice = pair == ImpactPair::ball_ball ? scene.contact : scene.ball_liner_contact;
+  const PluginChoice& choice =
+      pair == ImpactPair::ball_ball ? scene.contact : scene.ball_liner_contact;
   const std::string table = pair == ImpactPair::ball_ball ? "contact" : "contact.ball_liner";
   const PluginHandle law = choice.plugin;
   ImpactCase impact = design_impact(scene, pair);
@@ -95,39 +302,9 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
     fmt::print("note: millsim was built without SUNDIALS; the single contact is integrated with "
                "the adaptive Dormand-Prince fallback instead of CVODE\n");
 
-  std::vector<double> values = choice.values;
-  std::optional<ParameterCalibration> fit;
-  std::optional<RestitutionCalibration> restitution;
-  const auto e_index = restitution_parameter(*law);
-  try {
-    if (o.target_overlap || o.target_contact_time) {
-      const auto index = target_parameter(*law, o.parameter);
-      if (!index) {
-        fmt::print(stderr, "millsim: the law '{}' has no parameter {}; it has: {}\n",
-                   law->name(), o.parameter.empty() ? "normal_stiffness or youngs_modulus (name one "
-                                                      "with --parameter)"
-                                                    : "'" + o.parameter + "'",
-                   parameter_list(*law));
-        return exit_bad_input;
-      }
-      const ImpactTarget kind =
-          o.target_overlap ? ImpactTarget::max_overlap : ImpactTarget::contact_time;
-      fit = calibrate_parameter(law, values, *index, impact, kind,
-                                o.target_overlap ? *o.target_overlap : *o.target_contact_time,
-                                cvode);
-      values[*index] = fit->value;
-    }
-    if (e_index) restitution = calibrate_restitution(law, values, *e_index, impact, cvode);
-  } catch (const InstabilityError&) {
-    throw; // exit code 3, as every command's blow-up
-  } catch (const std::runtime_error& e) {
-    fmt::print(stderr, "millsim: {}\n", e.what());
-    return exit_bad_input;
-  }
-  std::vector<double> used = values;
-  if (restitution) used[*e_index] = restitution->input;
-  const auto model = std::make_shared<const ContactModel>(law, used);
-
+  const std::optional<LawFit> fit = fit_law(o, law, choice.values, impact, cvode);
+  if (!fit) return exit_bad_input;
+  const auto model = std::make_shared<const ContactModel>(law, fit->law_input());
   const auto start = std::chrono::steady_clock::now();
   const ImpactResult ref = reference_impact(*model, impact);
   const double solver_wall_s = seconds_since(start);
@@ -135,145 +312,27 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
   // Time steps of the whole scene with these values (restitution realised as at start-up).
   SceneSpec calibrated = scene;
   (pair == ImpactPair::ball_ball ? calibrated.contact : calibrated.ball_liner_contact).values =
-      values;
+      fit->values;
   const TimeStepAdvice advice = prepare_contacts(calibrated).time_steps;
   // This pair's own stable step; the tangential mode is lighter by kappa / (1 + kappa).
   const double kappa = inertia_factor(scene.charge.inertia);
   const double tangential = kappa / (1.0 + kappa);
   const TimeScales own =
       model->time_scales(impact.m_eff(), impact.m_eff() * tangential, impact.r_eff(), impact.speed);
+  const ExplicitRun expl = run_explicit(model, impact, scene.time_step, own.critical_time_step);
 
-  const double dt = scene.time_step;
-  std::optional<ExplicitImpactResult> expl;
-  std::string explicit_problem;
-  bool blew_up = false;
-  if (dt >= own.critical_time_step) {
-    explicit_problem = fmt::format("the scene's time step {:.4g} s is at or above this pair's "
-                                   "critical step {:.4g} s",
-                                   dt, own.critical_time_step);
-  } else {
-    try {
-      expl = explicit_impact(model, impact, dt);
-    } catch (const std::exception& e) {
-      explicit_problem = e.what();
-      blew_up = true;
-    }
-  }
-
-  const double target_e = e_index ? values[*e_index] : ref.restitution;
-  fmt::print("{} contact, law {} ({}), ball {:.4g} m, {:.4g} kg, impact at {:.4g} m/s\n", o.pair,
-             law->name(), law->path().string(), 2.0 * impact.ball_radius, impact.ball_mass,
-             impact.speed);
-  if (fit)
-    fmt::print("calibrated {} = {:.10g} (was {:.10g}) for the {} {:.6g} {}\n", fit->parameter,
-               fit->value, fit->initial,
-               fit->target_kind == ImpactTarget::max_overlap ? "largest overlap" : "contact time",
-               fit->target, fit->target_kind == ImpactTarget::max_overlap ? "m" : "s");
-  if (restitution)
-    fmt::print("restitution: target {:.8g}, value passed to the law {:.10g}, realised {:.10g}\n",
-               restitution->target, restitution->input, ref.restitution);
-  else
-    fmt::print("restitution: realised {:.10g} (the law flags no restitution parameter)\n",
-               ref.restitution);
-  if (ref.reference == "step-refinement")
-    fmt::print("the law's history acts in a normal impact: the reference carries it from step "
-               "to step, refined to pi/{} per step and extrapolated (restitution to {:.2g})\n",
-               ref.refinement_steps, ref.restitution_uncertainty);
-  fmt::print("{} reference ({:.3g} ms, {} force evaluations): contact time {:.6g} s{}, largest "
-             "overlap {:.6g} m = {:.4g} % of the radius\n",
-             ref.integrator, 1e3 * solver_wall_s, ref.force_evaluations, ref.contact_time,
-             ref.pulls ? " (the law pulls before separation)" : "", ref.max_overlap,
-             100.0 * ref.max_overlap_fraction);
-  fmt::print("time steps: this pair critical {:.4g} s; scene critical {:.4g} s, recommended "
-             "{:.4g} s (shortest contact / {:.0f})\n",
-             own.critical_time_step, advice.critical, advice.recommended,
-             TimeStepAdvice::steps_per_contact);
-  if (expl) {
-    fmt::print("explicit (velocity Verlet, dt {:.4g} s = t_c / {:.1f}): restitution {:.8g} "
-               "(difference {:+.3e}), overlap lasted {:.6g} s ({} steps; reference {:.6g} s), "
-               "largest overlap {:.6g} m (difference {:+.3e} relative)\n",
-               dt, ref.contact_time / dt, expl->restitution, expl->restitution - ref.restitution,
-               expl->contact_time, expl->steps, ref.overlap_time, expl->max_overlap,
-               expl->max_overlap / ref.max_overlap - 1.0);
-  } else {
-    fmt::print("explicit integrator not run: {}\n", explicit_problem);
-  }
-
-  toml::table json{
-      {"pair", o.pair},
-      {"law", std::string(law->name())},
-      {"integrator", ref.integrator},
-      {"reference", ref.reference},
-      {"impact_velocity_m_s", impact.speed},
-      {"ball_diameter_m", 2.0 * impact.ball_radius},
-      {"m_eff_kg", impact.m_eff()},
-      {"r_eff_m", impact.r_eff()},
-      {"restitution_target", target_e},
-      {"restitution_realised", ref.restitution},
-      {"contact_time_s", ref.contact_time},
-      {"overlap_time_s", ref.overlap_time},
-      {"force_pulls", ref.pulls},
-      {"max_overlap_m", ref.max_overlap},
-      {"max_overlap_fraction", ref.max_overlap_fraction},
-      {"solver_wall_s", solver_wall_s},
-      {"critical_time_step_s", own.critical_time_step},
-      {"scene_critical_time_step_s", advice.critical},
-      {"scene_recommended_time_step_s", advice.recommended},
-      {"time_step_s", dt},
-  };
-  if (ref.reference == "step-refinement") {
-    json.insert("refinement_steps_per_contact", ref.refinement_steps);
-    json.insert("restitution_uncertainty", ref.restitution_uncertainty);
-  }
-  if (restitution) {
-    json.insert("restitution_parameter", restitution->parameter);
-    json.insert("restitution_input", restitution->input);
-  }
-  if (expl) {
-    json.insert("restitution_explicit", expl->restitution);
-    json.insert("restitution_difference", expl->restitution - ref.restitution);
-    json.insert("overlap_time_explicit_s", expl->contact_time);
-    json.insert("max_overlap_explicit_m", expl->max_overlap);
-    json.insert("max_overlap_explicit_fraction", expl->max_overlap_fraction);
-    json.insert("max_overlap_difference_relative", expl->max_overlap / ref.max_overlap - 1.0);
-    json.insert("explicit_wall_s", expl->wall_s);
-  } else {
-    json.insert("explicit_not_run", explicit_problem);
-  }
-
+  const ContactReport report{o,   *law, impact, *fit,           ref, solver_wall_s,
+                             own, advice, scene.time_step, expl};
+  print_report(report);
+  toml::table json = contact_json(report);
   const OutputLock lock(o.output);
-  if (fit) {
-    // The scene file as given, with the --set values and the calibrated parameter. The
-    // restitution keeps the requested value: the engine realises it at start-up.
-    toml::table file = parse_scene_file(o.scene);
-    for (const auto& assignment : o.overrides)
-      apply_override(file, assignment);
-    apply_override(file, table + "." + fit->parameter + "=" + exact_number_text(fit->value));
-    std::ostringstream text;
-    text << "# " << o.scene << " with " << table << "." << fit->parameter
-         << " calibrated by millsim calibrate contact\n"
-         << toml::toml_formatter{file} << '\n';
-    const fs::path scene_out = fs::path(o.output) / "calibrated.toml";
-    write_file_atomically(scene_out, text.str());
-    json.insert("calibration",
-                toml::table{{"parameter", table + "." + fit->parameter},
-                            {"target_kind", fit->target_kind == ImpactTarget::max_overlap
-                                                ? "max_overlap"
-                                                : "contact_time"},
-                            {"target", fit->target},
-                            {"initial", fit->initial},
-                            {"value", fit->value},
-                            {"achieved", fit->achieved},
-                            {"impacts", fit->impacts},
-                            {"scene", scene_out.string()}});
-    fmt::print("wrote {}\n", scene_out.string());
-  }
+  if (fit->fit) json.insert("calibration", write_calibrated_scene(o, table, *fit->fit));
   std::ostringstream out;
   out << toml::json_formatter{json} << '\n';
   const fs::path json_out = fs::path(o.output) / "contact.json";
   write_file_atomically(json_out, out.str());
   fmt::print("wrote {}\n", json_out.string());
-  return blew_up ? exit_unstable : exit_ok;
+  return expl.blew_up ? exit_unstable : exit_ok;
 }
 
 } // namespace millsim::cli

@@ -6,11 +6,11 @@
 #include "cli/stop_signal.hpp"
 #include "cli/time_step_warning.hpp"
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 #include "output/output_lock.hpp"
 #include "output/summary.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene_reader.hpp"
-#include "io/number_text.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -131,25 +131,26 @@ toml::table calibration_table(const CalibratePowerOptions& o, const PowerFit& fi
 // A run stopped by SIGINT or SIGTERM.
 struct Stopped {};
 
-} // namespace
+// The scene as given, with the --set values and the fitted key at `x`.
+SceneSpec scene_at(const CalibratePowerOptions& o, double x) {
+  std::vector<std::string> overrides = o.overrides;
+  overrides.push_back(o.parameter + "=" + float_text(x));
+  return load_scene(o.scene, overrides);
+}
 
-int calibrate_power_command(const CalibratePowerOptions& o) {
+// Everything that can be wrong with the input fails here, before any output exists: the
+// key must be a real number of the scene (an integer key of the scene as given is refused
+// before a real value is tried on it) and both bounds valid values of it. Returns false after
+// saying why on stderr.
+bool inputs_valid(const CalibratePowerOptions& o) {
   const double lo = o.bounds.at(0), hi = o.bounds.at(1);
   if (!(lo < hi)) {
     fmt::print(stderr, "millsim: --bounds {},{}: LO must be below HI\n", lo, hi);
-    return exit_bad_input;
+    return false;
   }
-  auto scene_at = [&](double x) {
-    std::vector<std::string> overrides = o.overrides;
-    overrides.push_back(o.parameter + "=" + float_text(x));
-    return load_scene(o.scene, overrides);
-  };
-  // Everything that can be wrong with the input fails here, before any output exists: the
-  // key must be a real number of the scene (an integer key of the scene as given is refused
-  // before a real value is tried on it) and both bounds valid values of it.
   const bool integer_key = load_scene(o.scene, o.overrides).resolved.at_path(o.parameter).is_integer();
   for (const double x : {lo, hi}) {
-    const SceneSpec s = integer_key ? load_scene(o.scene, o.overrides) : scene_at(x);
+    const SceneSpec s = integer_key ? load_scene(o.scene, o.overrides) : scene_at(o, x);
     const toml::node_view<const toml::node> node = s.resolved.at_path(o.parameter);
     if (!node.is_floating_point()) {
       fmt::print(stderr,
@@ -157,7 +158,7 @@ int calibrate_power_command(const CalibratePowerOptions& o) {
                  "power fits a number such as contact.friction or contact.restitution\n",
                  o.parameter,
                  node.is_integer() ? " (it is an integer)" : node ? " (not a number)" : "");
-      return exit_bad_input;
+      return false;
     }
     const MillModel m = build_mill(s);
     if (x == lo) {
@@ -165,7 +166,55 @@ int calibrate_power_command(const CalibratePowerOptions& o) {
       warn_if_long_run(m.particle_steps * o.max_evaluations);
     }
   }
+  return true;
+}
 
+// One run of the scene with the key at `x`, the `k`th; throws Stopped on a signal.
+PowerEvaluation evaluate_at(const CalibratePowerOptions& o, double x, int k) {
+  const SceneSpec s = scene_at(o, x);
+  const MillModel m = build_mill(s);
+  fmt::print(stderr, "  [{:2d}] {} = {} ...\n", k, o.parameter, exact_number_text(x));
+  SimulationHooks hooks;
+  hooks.should_stop = [] { return stop_signal() != 0; };
+  const SimulationResult r = simulate(s, m, hooks);
+  if (!r.complete) throw Stopped{};
+  const double kw = mill_kw_per_slice_w(m.mass_scale);
+  return PowerEvaluation{x, r.power.dissipation.mean * kw, r.power.dissipation.ci95 * kw,
+                         r.timing.wall_s};
+}
+
+// calibrated.toml and the terminal table of a finished fit.
+void report_fit(const CalibratePowerOptions& o, const PowerFit& fit, const fs::path& dir,
+                double wall_s) {
+  const std::string header = fmt::format(
+      "# Calibrated by millsim calibrate power: {} = {} +/- {:.2g} (95 %) fits the measured "
+      "{} kW\n# from {}{}\n\n",
+      o.parameter, exact_number_text(fit.value), fit.uncertainty, o.measured_kw, o.scene,
+      o.overrides.empty() ? std::string()
+                          : fmt::format(" with --set {}", fmt::join(o.overrides, " --set ")));
+  write_file_atomically(dir / "calibrated.toml", calibrated_scene_text(o, fit.value, header));
+
+  fmt::print("{:>4}  {:>12}  {:>10}  {:>9}  {:>8}\n", "run", o.parameter, "power kW", "ci95 kW",
+             "wall s");
+  int n = 0;
+  for (const auto& e : fit.evaluations)
+    fmt::print("{:>4}  {:>12.6g}  {:>10.4f}  {:>9.4f}  {:>8.1f}\n", ++n, e.value, e.power_kw,
+               e.ci95_kw, e.wall_s);
+  fmt::print("{} = {:.4g} +/- {:.2g} (95 %; power interval / |dP/dx| = {:.4g} kW per unit, "
+             "with the final bracket [{:.6g}, {:.6g}]){}\n",
+             o.parameter, fit.value, fit.uncertainty, fit.slope_kw, fit.bracket_lo,
+             fit.bracket_hi,
+             fit.converged ? "" : "\nnot converged: the evaluation budget ran out first");
+  fmt::print("{} evaluations in {:.0f} s; wrote {}/calibration.json, evaluations.csv, "
+             "calibrated.toml\n",
+             fit.evaluations.size(), wall_s, dir.string());
+}
+
+} // namespace
+
+int calibrate_power_command(const CalibratePowerOptions& o) {
+  if (!inputs_valid(o)) return exit_bad_input;
+  const double lo = o.bounds.at(0), hi = o.bounds.at(1);
   const fs::path dir(o.output);
   const OutputLock lock(dir);
   const auto start = std::chrono::steady_clock::now();
@@ -181,18 +230,7 @@ int calibrate_power_command(const CalibratePowerOptions& o) {
 
   install_stop_handlers();
   int k = 0;
-  auto evaluate = [&](double x) {
-    const SceneSpec s = scene_at(x);
-    const MillModel m = build_mill(s);
-    fmt::print(stderr, "  [{:2d}] {} = {} ...\n", ++k, o.parameter, exact_number_text(x));
-    SimulationHooks hooks;
-    hooks.should_stop = [] { return stop_signal() != 0; };
-    const SimulationResult r = simulate(s, m, hooks);
-    if (!r.complete) throw Stopped{};
-    const double kw = mill_kw_per_slice_w(m.mass_scale);
-    return PowerEvaluation{x, r.power.dissipation.mean * kw, r.power.dissipation.ci95 * kw,
-                           r.timing.wall_s};
-  };
+  auto evaluate = [&](double x) { return evaluate_at(o, x, ++k); };
   auto after_each = [&](const PowerFit& fit) {
     latest = fit;
     const PowerEvaluation& e = fit.evaluations.back();
@@ -222,30 +260,8 @@ int calibrate_power_command(const CalibratePowerOptions& o) {
     fmt::print(stderr, "millsim: numerical blow-up in evaluation {}: {}\n", k, e.what());
     return exit_unstable;
   }
-  const std::string status = fit.converged ? "converged" : "max_evaluations";
-  save(fit, status);
-  const std::string header = fmt::format(
-      "# Calibrated by millsim calibrate power: {} = {} +/- {:.2g} (95 %) fits the measured "
-      "{} kW\n# from {}{}\n\n",
-      o.parameter, exact_number_text(fit.value), fit.uncertainty, o.measured_kw, o.scene,
-      o.overrides.empty() ? std::string()
-                          : fmt::format(" with --set {}", fmt::join(o.overrides, " --set ")));
-  write_file_atomically(dir / "calibrated.toml", calibrated_scene_text(o, fit.value, header));
-
-  fmt::print("{:>4}  {:>12}  {:>10}  {:>9}  {:>8}\n", "run", o.parameter, "power kW", "ci95 kW",
-             "wall s");
-  int n = 0;
-  for (const auto& e : fit.evaluations)
-    fmt::print("{:>4}  {:>12.6g}  {:>10.4f}  {:>9.4f}  {:>8.1f}\n", ++n, e.value, e.power_kw,
-               e.ci95_kw, e.wall_s);
-  fmt::print("{} = {:.4g} +/- {:.2g} (95 %; power interval / |dP/dx| = {:.4g} kW per unit, "
-             "with the final bracket [{:.6g}, {:.6g}]){}\n",
-             o.parameter, fit.value, fit.uncertainty, fit.slope_kw, fit.bracket_lo,
-             fit.bracket_hi,
-             fit.converged ? "" : "\nnot converged: the evaluation budget ran out first");
-  fmt::print("{} evaluations in {:.0f} s; wrote {}/calibration.json, evaluations.csv, "
-             "calibrated.toml\n",
-             fit.evaluations.size(), elapsed(), dir.string());
+  save(fit, fit.converged ? "converged" : "max_evaluations");
+  report_fit(o, fit, dir, elapsed());
   return exit_ok;
 }
 

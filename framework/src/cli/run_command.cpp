@@ -33,6 +33,75 @@ std::optional<std::string> read_checkpoint(const std::filesystem::path& file) {
   return read_input_file(file, "--resume", "checkpoint", resource_limit(Resource::memory));
 }
 
+// What the pictures would write is bounded like the rest.
+void check_frame_count(const RunOptions& options, const SceneSpec& scene) {
+  const double end_time =
+      scene.settle_time + (scene.settle_revolutions + scene.revolutions) * 60.0 / scene.mill_rpm;
+  const double frames = static_cast<double>(options.snapshot_times.size()) +
+                        (options.snapshot_every > 0.0 ? end_time / options.snapshot_every : 0.0);
+  check_resource(Resource::frames, frames, {"--snapshot-every", 0, 0}, "--snapshot-every",
+                 fmt::format("PNG frames over the run's {:.3g} s", end_time));
+}
+
+// The checkpoint --resume continues from; none, with a note, when the directory holds none.
+std::optional<std::string> resume_point(const RunOptions& options,
+                                        const std::filesystem::path& checkpoint_file) {
+  if (!options.resume) return std::nullopt;
+  std::optional<std::string> from = read_checkpoint(checkpoint_file);
+  if (!from)
+    fmt::print(stderr, "millsim: no checkpoint in {}; starting from the beginning\n",
+               checkpoint_file.parent_path().string());
+  return from;
+}
+
+// The PNG frames --snapshot and --snapshot-every ask for: the writer, in `snapshots`, and the
+// hook that calls it (empty when none are asked for).
+TimedHook start_snapshots(std::optional<render::SnapshotWriter>& snapshots,
+                          const RunOptions& options, const SceneSpec& scene,
+                          const MillModel& model, const std::filesystem::path& dir) {
+  const render::SnapshotPlan plan{options.snapshot_times, options.snapshot_every,
+                                  options.colour_by == "size" ? render::ColourBy::size
+                                                              : render::ColourBy::speed};
+  if (plan.empty()) return {};
+  snapshots.emplace(dir, plan, render::scene_view(scene, model, plan.colour_by),
+                    fmt::format("{:.3f} m mill, {:.0f} % filling, {:.1f} rpm",
+                                scene.mill_diameter, 100.0 * scene.charge.filling,
+                                scene.mill_rpm));
+  render::SnapshotWriter& writer = *snapshots;
+  return {writer.first_time(), [&writer](const Engine& e) { return writer.write(e); }};
+}
+
+// What a run leaves: summary.json (incomplete when stopped), the observers' results and, for
+// a finished run, the terminal summary; the checkpoint goes once the run is finished.
+int finish_run(const SceneSpec& scene, const MillModel& model, const SimulationResult& result,
+               std::optional<observe::ObserverSet>& observers,
+               const std::optional<render::SnapshotWriter>& snapshots,
+               const std::filesystem::path& dir, const std::filesystem::path& checkpoint_file) {
+  toml::table summary = summary_table(scene, model, result.power, result.timing);
+  summary.insert("complete", result.complete);
+  if (observers) {
+    observers->write_results();
+    summary.insert("observers", observers->summary());
+  }
+  write_file_atomically(dir / "summary.json", summary_json(summary));
+  if (!result.complete) {
+    fmt::print(stderr,
+               "millsim: stopped by signal {} after {} revolutions; wrote {} and an incomplete "
+               "summary; continue with --resume\n",
+               stop_signal(), result.revolutions.size(), checkpoint_file.string());
+    return 128 + stop_signal();
+  }
+  std::filesystem::remove(checkpoint_file);
+  fmt::print("{}", summary_text(scene, model, result.power, result.timing));
+  fmt::print("  wrote {}/summary.json and power.csv\n", dir.string());
+  if (observers)
+    for (const std::string& f : observers->files())
+      fmt::print("  wrote {}/{}\n", dir.string(), f);
+  if (snapshots)
+    fmt::print("  wrote {} frames to {}/snapshots/\n", snapshots->frames(), dir.string());
+  return exit_ok;
+}
+
 } // namespace
 
 int run_command(const RunOptions& options) {
@@ -41,39 +110,17 @@ int run_command(const RunOptions& options) {
   const MillModel model = build_mill(scene);
   warn_if_coarse_time_step(scene, model);
   warn_if_long_run(model.particle_steps);
-  // What the pictures would write is bounded like the rest.
-  const double end_time =
-      scene.settle_time + (scene.settle_revolutions + scene.revolutions) * 60.0 / scene.mill_rpm;
-  const double frames = static_cast<double>(options.snapshot_times.size()) +
-                        (options.snapshot_every > 0.0 ? end_time / options.snapshot_every : 0.0);
-  check_resource(Resource::frames, frames, {"--snapshot-every", 0, 0}, "--snapshot-every",
-                 fmt::format("PNG frames over the run's {:.3g} s", end_time));
+  check_frame_count(options, scene);
 
   const std::filesystem::path dir(options.output);
   const std::filesystem::path checkpoint_file = dir / "checkpoint.bin";
-  std::optional<std::string> resume_from;
-  if (options.resume) {
-    resume_from = read_checkpoint(checkpoint_file);
-    if (!resume_from)
-      fmt::print(stderr, "millsim: no checkpoint in {}; starting from the beginning\n",
-                 dir.string());
-  }
+  const std::optional<std::string> resume_from = resume_point(options, checkpoint_file);
   const OutputLock lock(dir);                    // a second run into the same directory refuses
   std::filesystem::remove(dir / "summary.json"); // never leave a stale result beside new rows
   PowerCsv csv(dir / "power.csv", model.mass_scale);
 
   std::optional<render::SnapshotWriter> snapshots;
-  TimedHook timed;
-  const render::SnapshotPlan plan{options.snapshot_times, options.snapshot_every,
-                                  options.colour_by == "size" ? render::ColourBy::size
-                                                              : render::ColourBy::speed};
-  if (!plan.empty()) {
-    snapshots.emplace(dir, plan, render::scene_view(scene, model, plan.colour_by),
-                      fmt::format("{:.3f} m mill, {:.0f} % filling, {:.1f} rpm",
-                                  scene.mill_diameter, 100.0 * scene.charge.filling,
-                                  scene.mill_rpm));
-    timed = {snapshots->first_time(), [&](const Engine& e) { return snapshots->write(e); }};
-  }
+  const TimedHook timed = start_snapshots(snapshots, options, scene, model, dir);
 
   std::optional<observe::ObserverSet> observers; // what [output] switches on
   if (scene.output.any()) observers.emplace(scene, model, dir);
@@ -125,30 +172,7 @@ int run_command(const RunOptions& options) {
     return exit_unstable;
   }
   progress.finish();
-
-  toml::table summary = summary_table(scene, model, result.power, result.timing);
-  summary.insert("complete", result.complete);
-  if (observers) {
-    observers->write_results();
-    summary.insert("observers", observers->summary());
-  }
-  write_file_atomically(dir / "summary.json", summary_json(summary));
-  if (!result.complete) {
-    fmt::print(stderr,
-               "millsim: stopped by signal {} after {} revolutions; wrote {} and an incomplete "
-               "summary; continue with --resume\n",
-               stop_signal(), result.revolutions.size(), checkpoint_file.string());
-    return 128 + stop_signal();
-  }
-  std::filesystem::remove(checkpoint_file);
-  fmt::print("{}", summary_text(scene, model, result.power, result.timing));
-  fmt::print("  wrote {}/summary.json and power.csv\n", dir.string());
-  if (observers)
-    for (const std::string& f : observers->files())
-      fmt::print("  wrote {}/{}\n", dir.string(), f);
-  if (snapshots)
-    fmt::print("  wrote {} frames to {}/snapshots/\n", snapshots->frames(), dir.string());
-  return exit_ok;
+  return finish_run(scene, model, result, observers, snapshots, dir, checkpoint_file);
 }
 
 } // namespace millsim::cli

@@ -120,19 +120,11 @@ int legend_corner(const LinePlot& plot, double w, double h) {
   return static_cast<int>(std::min_element(covered.begin(), covered.end()) - covered.begin());
 }
 
-void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
-  const render::Canvas canvas(width, height);
-  cairo_t* cr = canvas.cr();
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+namespace {
 
-  const Frame frame(plot);
-  const Range& xr = frame.xr;
-  const Range& yr = frame.yr;
+// The frame, its ticks and tick labels, the axis labels and the title.
+void draw_axes(cairo_t* cr, const LinePlot& plot, const Frame& frame) {
   const double pw = frame.pw, ph = frame.ph;
-  const auto px = [&](double x) { return frame.px(x); };
-  const auto py = [&](double y) { return frame.py(y); };
-
-  // Frame, ticks, labels.
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 1.0);
   cairo_rectangle(cr, left, top, pw, ph);
@@ -140,31 +132,36 @@ void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
   cairo_set_font_size(cr, 13);
   std::vector<std::pair<double, std::string>> xt = plot.x_ticks;
   if (xt.empty()) {
-    const auto ticks = nice_ticks(xr.lo, xr.hi, 6);
+    const auto ticks = nice_ticks(frame.xr.lo, frame.xr.hi, 6);
     for (const double t : ticks)
       xt.emplace_back(t, tick_text(t, ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0));
   }
   for (const auto& [x, label] : xt) {
-    cairo_move_to(cr, px(x), top + ph);
-    cairo_line_to(cr, px(x), top + ph - 6);
+    cairo_move_to(cr, frame.px(x), top + ph);
+    cairo_line_to(cr, frame.px(x), top + ph - 6);
     cairo_stroke(cr);
-    text_at(cr, label, px(x), top + ph + 8, 0.5, 0.0);
+    text_at(cr, label, frame.px(x), top + ph + 8, 0.5, 0.0);
   }
-  const auto yt = nice_ticks(yr.lo, yr.hi, 6);
+  const auto yt = nice_ticks(frame.yr.lo, frame.yr.hi, 6);
   for (const double y : yt) {
-    cairo_move_to(cr, left, py(y));
-    cairo_line_to(cr, left + 6, py(y));
+    cairo_move_to(cr, left, frame.py(y));
+    cairo_line_to(cr, left + 6, frame.py(y));
     cairo_stroke(cr);
-    text_at(cr, tick_text(y, yt.size() > 1 ? yt[1] - yt[0] : 1.0), left - 8, py(y), 1.0, 0.5);
+    text_at(cr, tick_text(y, yt.size() > 1 ? yt[1] - yt[0] : 1.0), left - 8, frame.py(y), 1.0,
+            0.5);
   }
   cairo_set_font_size(cr, 15);
   text_at(cr, plot.x_label, left + pw / 2, height - 25, 0.5, 0.0);
   text_at(cr, plot.y_label, 25, top + ph / 2, 0.5, 0.0, -std::numbers::pi / 2);
   text_at(cr, plot.title, left + pw / 2, 18, 0.5, 0.0);
+}
 
-  // Series, then the legend.
+// Each series' line, error bars and markers, clipped to the frame.
+void draw_series(cairo_t* cr, const LinePlot& plot, const Frame& frame) {
+  const auto px = [&](double x) { return frame.px(x); };
+  const auto py = [&](double y) { return frame.py(y); };
   cairo_save(cr);
-  cairo_rectangle(cr, left, top, pw, ph);
+  cairo_rectangle(cr, left, top, frame.pw, frame.ph);
   cairo_clip(cr);
   for (const PlotSeries& s : plot.series) {
     cairo_set_source_rgb(cr, s.rgb[0], s.rgb[1], s.rgb[2]);
@@ -195,6 +192,10 @@ void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
     }
   }
   cairo_restore(cr);
+}
+
+// The legend, in the corner of the frame that the data cover least.
+void draw_legend(cairo_t* cr, const LinePlot& plot, const Frame& frame) {
   cairo_set_font_size(cr, 12);
   double legend_width = 0.0;
   for (const PlotSeries& s : plot.series) {
@@ -205,8 +206,9 @@ void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
   const double box_w = legend_width + 48;
   const double box_h = 18.0 * static_cast<double>(plot.series.size()) + 4;
   const int corner = legend_corner(plot, box_w, box_h);
-  const double bx = corner % 2 == 0 ? left + legend_margin : left + pw - legend_margin - box_w;
-  const double by = corner < 2 ? top + legend_margin : top + ph - legend_margin - box_h;
+  const double bx =
+      corner % 2 == 0 ? left + legend_margin : left + frame.pw - legend_margin - box_w;
+  const double by = corner < 2 ? top + legend_margin : top + frame.ph - legend_margin - box_h;
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85); // the legend stays readable over the data
   cairo_rectangle(cr, bx, by, box_w, box_h);
   cairo_fill(cr);
@@ -223,7 +225,18 @@ void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
     text_at(cr, s.name, bx + 40, ly, 0.0, 0.5);
     ly += 18;
   }
+}
 
+} // namespace
+
+void write_plot_png(const std::filesystem::path& file, const LinePlot& plot) {
+  const render::Canvas canvas(width, height);
+  cairo_t* cr = canvas.cr();
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const Frame frame(plot);
+  draw_axes(cr, plot, frame);
+  draw_series(cr, plot, frame);
+  draw_legend(cr, plot, frame);
   canvas.write_png(file);
 }
 

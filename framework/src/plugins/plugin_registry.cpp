@@ -73,29 +73,36 @@ size_t manifest_size_of_minor(uint32_t abi_minor) {
                         : offsetof(millsim_plugin_manifest, history_spec_3d_size);
 }
 
-std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& path) {
+namespace {
+
+std::string rebuild_advice() {
+  return "rebuild the plugin against this millsim's plugin_api.h (ABI " +
+         std::to_string(MILLSIM_ABI_MAJOR) + "." + std::to_string(MILLSIM_ABI_MINOR) + ")";
+}
+
+// A manifest of another major ABI, or of a newer minor one, than this host's.
+std::string abi_problem(const millsim_plugin_manifest* m, const fs::path& path) {
   std::ostringstream why;
-  const std::string rebuild = "rebuild the plugin against this millsim's plugin_api.h (ABI " +
-                              std::to_string(MILLSIM_ABI_MAJOR) + "." +
-                              std::to_string(MILLSIM_ABI_MINOR) + ")";
-  if (m == nullptr) return path.string() + ": the manifest function returned null";
   if (m->abi_major != MILLSIM_ABI_MAJOR) {
     why << path.string() << ": built for plugin ABI " << m->abi_major << "." << m->abi_minor
         << ", this millsim speaks ABI " << MILLSIM_ABI_MAJOR << "." << MILLSIM_ABI_MINOR << "; "
-        << rebuild;
-    return why.str();
-  }
-  if (m->abi_minor > MILLSIM_ABI_MINOR) {
+        << rebuild_advice();
+  } else if (m->abi_minor > MILLSIM_ABI_MINOR) {
     why << path.string() << ": built for the newer plugin ABI " << m->abi_major << "."
         << m->abi_minor << " than this millsim (" << MILLSIM_ABI_MAJOR << "." << MILLSIM_ABI_MINOR
-        << "); update millsim or " << rebuild;
-    return why.str();
+        << "); update millsim or " << rebuild_advice();
   }
-  const struct {
+  return why.str();
+}
+
+// A struct whose size in the plugin differs from the host's; the 3D structs only from ABI 1.2.
+std::string size_problem(const millsim_plugin_manifest* m, const fs::path& path) {
+  struct Size {
     const char* what;
     uint32_t plugin;
     size_t host;
-  } sizes[] = {
+  };
+  std::vector<Size> sizes = {
       {"millsim_plugin_manifest", m->manifest_size, manifest_size_of_minor(m->abi_minor)},
       {"millsim_param_spec", m->param_spec_size, sizeof(millsim_param_spec)},
       {"millsim_history_spec", m->history_spec_size, sizeof(millsim_history_spec)},
@@ -104,34 +111,30 @@ std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& p
       {"millsim_primitive", m->primitive_size, sizeof(millsim_primitive)},
       {"millsim_geometry_api", m->geometry_api_size, sizeof(millsim_geometry_api)},
   };
-  for (const auto& s : sizes) {
+  if (m->abi_minor >= 2)
+    sizes.insert(sizes.end(),
+                 {{"millsim_history_spec_3d", m->history_spec_3d_size,
+                   sizeof(millsim_history_spec_3d)},
+                  {"millsim_contact_batch_3d", m->contact_batch_3d_size,
+                   sizeof(millsim_contact_batch_3d)},
+                  {"millsim_contact_law_3d_api", m->contact_law_3d_api_size,
+                   sizeof(millsim_contact_law_3d_api)}});
+  for (const Size& s : sizes) {
     if (s.plugin != s.host) {
+      std::ostringstream why;
       why << path.string() << ": struct " << s.what << " is " << s.plugin
           << " bytes in the plugin but " << s.host << " here (toolchain "
-          << (m->toolchain ? m->toolchain : "?") << "); " << rebuild;
+          << (m->toolchain ? m->toolchain : "?") << "); " << rebuild_advice();
       return why.str();
     }
   }
-  if (m->abi_minor >= 2) {
-    const struct {
-      const char* what;
-      uint32_t plugin;
-      size_t host;
-    } sizes_3d[] = {
-        {"millsim_history_spec_3d", m->history_spec_3d_size, sizeof(millsim_history_spec_3d)},
-        {"millsim_contact_batch_3d", m->contact_batch_3d_size, sizeof(millsim_contact_batch_3d)},
-        {"millsim_contact_law_3d_api", m->contact_law_3d_api_size,
-         sizeof(millsim_contact_law_3d_api)},
-    };
-    for (const auto& s : sizes_3d) {
-      if (s.plugin != s.host) {
-        why << path.string() << ": struct " << s.what << " is " << s.plugin
-            << " bytes in the plugin but " << s.host << " here (toolchain "
-            << (m->toolchain ? m->toolchain : "?") << "); " << rebuild;
-        return why.str();
-      }
-    }
-  }
+  return {};
+}
+
+// A name that is not the file's stem, an incomplete law or geometry, or a parameter whose
+// default lies outside its own bounds.
+std::string content_problem(const millsim_plugin_manifest* m, const fs::path& path) {
+  std::ostringstream why;
   if (m->name == nullptr || path.stem().string() != m->name) {
     why << path.string() << ": registers the name '" << (m->name ? m->name : "")
         << "' but a plugin's name must equal its file stem '" << path.stem().string()
@@ -159,6 +162,15 @@ std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& p
     }
   }
   return {};
+}
+
+} // namespace
+
+std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& path) {
+  if (m == nullptr) return path.string() + ": the manifest function returned null";
+  if (std::string why = abi_problem(m, path); !why.empty()) return why;
+  if (std::string why = size_problem(m, path); !why.empty()) return why;
+  return content_problem(m, path);
 }
 
 PluginRegistry::PluginRegistry(std::vector<fs::path> search_path)

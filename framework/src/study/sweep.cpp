@@ -57,6 +57,47 @@ std::string all_rows(const StudySpec& study, const std::vector<StudyCase>& cases
   return text;
 }
 
+// The distinct scenes (the first case of each id) and which cases show each.
+struct DistinctRuns {
+  std::vector<int> runs;
+  std::map<std::string, std::vector<size_t>> cases_of;
+};
+
+DistinctRuns distinct_runs(const std::vector<StudyCase>& cases) {
+  DistinctRuns d;
+  for (size_t k = 0; k < cases.size(); ++k) {
+    auto& list = d.cases_of[cases[k].id];
+    if (list.empty()) d.runs.push_back(static_cast<int>(k));
+    list.push_back(k);
+  }
+  return d;
+}
+
+// The outcomes a previous sweep into `output` left, into `outcomes`; returns the runs still to
+// do.
+std::vector<int> take_stored_outcomes(const fs::path& output, const std::vector<StudyCase>& cases,
+                                      DistinctRuns& d,
+                                      std::vector<std::optional<CaseOutcome>>& outcomes) {
+  std::vector<int> pending;
+  for (const int k : d.runs) {
+    if (auto o = stored_outcome(output, cases[k])) {
+      for (const size_t j : d.cases_of[cases[k].id])
+        outcomes[j] = *o;
+    } else {
+      pending.push_back(k);
+    }
+  }
+  return pending;
+}
+
+// Static round-robin: rank r runs pending[r], pending[r + size], ...
+std::vector<int> share_of_rank(const std::vector<int>& pending, const Transport& transport) {
+  std::vector<int> mine;
+  for (size_t k = transport.rank(); k < pending.size(); k += transport.size())
+    mine.push_back(pending[k]);
+  return mine;
+}
+
 } // namespace
 
 std::vector<CaseOutcome> run_sweep(const StudySpec& study, const std::vector<StudyCase>& cases,
@@ -64,15 +105,8 @@ std::vector<CaseOutcome> run_sweep(const StudySpec& study, const std::vector<Stu
   const auto start = std::chrono::steady_clock::now();
   const bool root = transport.rank() == 0;
 
-  // The distinct scenes (first case of each id) and which cases show each.
-  std::vector<int> runs;
-  std::map<std::string, std::vector<size_t>> cases_of;
-  for (size_t k = 0; k < cases.size(); ++k) {
-    auto& list = cases_of[cases[k].id];
-    if (list.empty()) runs.push_back(static_cast<int>(k));
-    list.push_back(k);
-  }
-
+  DistinctRuns distinct = distinct_runs(cases);
+  const std::vector<int>& runs = distinct.runs;
   std::vector<std::optional<CaseOutcome>> outcomes(cases.size());
   std::vector<int> pending;
   std::ofstream csv;
@@ -80,15 +114,8 @@ std::vector<CaseOutcome> run_sweep(const StudySpec& study, const std::vector<Stu
   int done = 0;
   if (root) {
     fs::create_directories(options.output);
-    for (const int k : runs) {
-      if (auto o = stored_outcome(options.output, cases[k])) {
-        for (const size_t j : cases_of[cases[k].id])
-          outcomes[j] = *o;
-        ++skipped;
-      } else {
-        pending.push_back(k);
-      }
-    }
+    pending = take_stored_outcomes(options.output, cases, distinct, outcomes);
+    skipped = static_cast<int>(runs.size() - pending.size());
     done = skipped;
     write_file_atomically(options.output / "results.csv", all_rows(study, cases, outcomes));
     csv.open(options.output / "results.csv", std::ios::app | std::ios::binary);
@@ -106,7 +133,7 @@ std::vector<CaseOutcome> run_sweep(const StudySpec& study, const std::vector<Stu
   // Rank 0 records an outcome: its files, then its rows.
   const auto record = [&](CaseOutcome&& o) {
     store_outcome(options.output, o);
-    for (const size_t j : cases_of.at(o.id)) {
+    for (const size_t j : distinct.cases_of.at(o.id)) {
       outcomes[j] = o;
       csv << results_row(cases[j], o);
     }
@@ -115,10 +142,7 @@ std::vector<CaseOutcome> run_sweep(const StudySpec& study, const std::vector<Stu
     report();
   };
 
-  // Static round-robin: rank r runs pending[r], pending[r + size], ...
-  std::vector<int> mine;
-  for (size_t k = transport.rank(); k < pending.size(); k += transport.size())
-    mine.push_back(pending[k]);
+  const std::vector<int> mine = share_of_rank(pending, transport);
   CasePool<CaseOutcome>::run(
       options.jobs, mine.size(), [&](size_t k) { return run_case(cases[mine[k]]); },
       [&](size_t, CaseOutcome&& o) {
