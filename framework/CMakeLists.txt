@@ -129,6 +129,7 @@ millsim_room(output
 # The run protocol: a scene to its power figures, checkpoints, convergence runs.
 millsim_room(run
   SOURCES src/run/simulation.cpp src/run/convergence.cpp src/run/checkpoint.cpp
+          src/run/run_directory.cpp
   ROOMS output setup scene core
   PRIVATE fmt::fmt)
 target_compile_definitions(millsim_run PRIVATE MILLSIM_VERSION="${PROJECT_VERSION}")

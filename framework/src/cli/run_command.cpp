@@ -3,37 +3,20 @@
 #include "cli/progress.hpp"
 #include "cli/stop_signal.hpp"
 #include "cli/time_step_warning.hpp"
-#include "io/atomic_file.hpp"
-#include "output/observer_set.hpp"
-#include "output/output_lock.hpp"
-#include "output/power_csv.hpp"
 #include "output/summary.hpp"
 #include "draw/scene_view.hpp"
 #include "draw/snapshot_writer.hpp"
 #include "run/checkpoint.hpp"
-#include "run/simulation.hpp"
-#include "scene/input_file.hpp"
+#include "run/run_directory.hpp"
 #include "scene/resource_limits.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 namespace millsim::cli {
-
-namespace {
-
-std::optional<std::string> read_checkpoint(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::exists(std::filesystem::symlink_status(file, ec))) return std::nullopt;
-  return read_input_file(file, "--resume", "checkpoint", resource_limit(Resource::memory));
-}
-
-} // namespace
 
 int run_command(const RunOptions& options) {
   // Everything that can be wrong with the input fails here, before any output exists.
@@ -50,17 +33,10 @@ int run_command(const RunOptions& options) {
                  fmt::format("PNG frames over the run's {:.3g} s", end_time));
 
   const std::filesystem::path dir(options.output);
-  const std::filesystem::path checkpoint_file = dir / "checkpoint.bin";
-  std::optional<std::string> resume_from;
-  if (options.resume) {
-    resume_from = read_checkpoint(checkpoint_file);
-    if (!resume_from)
-      fmt::print(stderr, "millsim: no checkpoint in {}; starting from the beginning\n",
-                 dir.string());
-  }
-  const OutputLock lock(dir);                    // a second run into the same directory refuses
-  std::filesystem::remove(dir / "summary.json"); // never leave a stale result beside new rows
-  PowerCsv csv(dir / "power.csv", model.mass_scale);
+  RunDirectory directory(dir, scene, model, options.resume);
+  if (options.resume && !directory.resume_from())
+    fmt::print(stderr, "millsim: no checkpoint in {}; starting from the beginning\n",
+               dir.string());
 
   std::optional<render::SnapshotWriter> snapshots;
   TimedHook timed;
@@ -75,46 +51,28 @@ int run_command(const RunOptions& options) {
     timed = {snapshots->first_time(), [&](const Engine& e) { return snapshots->write(e); }};
   }
 
-  std::optional<observe::ObserverSet> observers; // what [output] switches on
-  if (scene.output.any()) observers.emplace(scene, model, dir);
-
   fmt::print(stderr, "millsim: {} balls in a {:.3f} m mill at {:.1f} rpm; output in {}\n",
              model.balls, scene.mill_diameter, scene.mill_rpm, dir.string());
   Progress progress(stderr);
-  std::vector<RevolutionRecord> so_far;
-  double running_kw = 0.0;
   const double kw = mill_kw_per_slice_w(model.mass_scale);
-  auto record = [&](const RevolutionRecord& r) {
-    so_far.push_back(r);
-    csv.add(r);
-    running_kw = power_figures(so_far).dissipation.mean * kw;
-  };
   SimulationHooks hooks;
-  hooks.progress = [&](const RunProgress& p) { progress.update(p, running_kw); };
+  hooks.progress = [&](const RunProgress& p) { progress.update(p, directory.running_kw()); };
   hooks.revolution = [&](const RevolutionRecord& r) {
-    record(r);
     progress.revolution(r.index, r.measured, revolution_power(r).dissipation * kw);
-    if (observers && r.measured) observers->write_results(); // an interrupted run keeps them
   };
   hooks.resumed = [&](const std::vector<RevolutionRecord>& done) {
-    for (const auto& r : done)
-      record(r);
     fmt::print(stderr, "millsim: resuming after {} revolutions\n", done.size());
   };
   hooks.should_stop = [] { return stop_signal() != 0; };
-  hooks.checkpoint = [&](const std::string& bytes) {
-    write_file_atomically(checkpoint_file, bytes);
-  };
-  hooks.checkpoint_every = options.checkpoint_every;
   hooks.timed = timed;
-  hooks.observer = observers ? &*observers : nullptr;
+  directory.attach(hooks, options.checkpoint_every);
 
   install_stop_handlers();
   SimulationResult result;
   try {
-    result = simulate(scene, model, hooks, resume_from);
+    result = simulate(scene, model, hooks, directory.resume_from());
   } catch (const CheckpointError& e) {
-    fmt::print(stderr, "millsim: {}: {}\n", checkpoint_file.string(), e.what());
+    fmt::print(stderr, "millsim: {}: {}\n", directory.checkpoint_file().string(), e.what());
     return exit_bad_input;
   } catch (const InstabilityError& e) {
     progress.finish();
@@ -126,26 +84,18 @@ int run_command(const RunOptions& options) {
   }
   progress.finish();
 
-  toml::table summary = summary_table(scene, model, result.power, result.timing);
-  summary.insert("complete", result.complete);
-  if (observers) {
-    observers->write_results();
-    summary.insert("observers", observers->summary());
-  }
-  write_file_atomically(dir / "summary.json", summary_json(summary));
+  directory.finish(result);
   if (!result.complete) {
     fmt::print(stderr,
                "millsim: stopped by signal {} after {} revolutions; wrote {} and an incomplete "
                "summary; continue with --resume\n",
-               stop_signal(), result.revolutions.size(), checkpoint_file.string());
+               stop_signal(), result.revolutions.size(), directory.checkpoint_file().string());
     return 128 + stop_signal();
   }
-  std::filesystem::remove(checkpoint_file);
   fmt::print("{}", summary_text(scene, model, result.power, result.timing));
   fmt::print("  wrote {}/summary.json and power.csv\n", dir.string());
-  if (observers)
-    for (const std::string& f : observers->files())
-      fmt::print("  wrote {}/{}\n", dir.string(), f);
+  for (const std::string& f : directory.observer_files())
+    fmt::print("  wrote {}/{}\n", dir.string(), f);
   if (snapshots)
     fmt::print("  wrote {} frames to {}/snapshots/\n", snapshots->frames(), dir.string());
   return exit_ok;

@@ -8,29 +8,46 @@
 
 namespace millsim {
 
+std::vector<std::string> power_table_columns() {
+  std::vector<std::string> columns{"revolution",    "measured",
+                                   "t_begin_s",     "t_end_s",
+                                   "mill_power_kw", "mill_torque_power_kw",
+                                   "slice_dissipation_w", "slice_torque_power_w"};
+  for (const char* c : pair_class_names) columns.push_back(std::string(c).append("_w"));
+  for (const char* m : dissipation_mode_names) columns.push_back(std::string(m).append("_w"));
+  columns.emplace_back("max_overlap_ratio");
+  return columns;
+}
+
+std::vector<double> power_table_row(const RevolutionRecord& r, double mass_scale) {
+  const RevolutionPower p = revolution_power(r);
+  const double kw = mill_kw_per_slice_w(mass_scale);
+  std::vector<double> row{static_cast<double>(r.index), r.measured ? 1.0 : 0.0, r.t_begin,
+                          r.t_end, p.dissipation * kw, p.torque * kw, p.dissipation, p.torque};
+  row.insert(row.end(), p.by_class.begin(), p.by_class.end());
+  row.insert(row.end(), p.by_mode.begin(), p.by_mode.end());
+  row.push_back(r.max_overlap_ratio);
+  return row;
+}
+
 PowerCsv::PowerCsv(std::filesystem::path path, double mass_scale)
     : path_(std::move(path)), mass_scale_(mass_scale) {
-  std::ostringstream header;
-  header << "revolution,measured,t_begin_s,t_end_s,mill_power_kw,mill_torque_power_kw,"
-            "slice_dissipation_w,slice_torque_power_w";
-  for (const char* c : pair_class_names) header << ',' << c << "_w";
-  for (const char* m : dissipation_mode_names) header << ',' << m << "_w";
-  header << ",max_overlap_ratio\n";
-  text_ = header.str();
+  std::string header;
+  for (const std::string& c : power_table_columns())
+    header.append(header.empty() ? "" : ",").append(c);
+  text_ = header + '\n';
   write_file_atomically(path_, text_);
 }
 
 void PowerCsv::add(const RevolutionRecord& r) {
-  const RevolutionPower p = revolution_power(r);
   std::ostringstream row;
   row.precision(10);
-  const double kw = mill_kw_per_slice_w(mass_scale_);
-  row << r.index << ',' << (r.measured ? 1 : 0) << ',' << r.t_begin << ',' << r.t_end << ','
-      << p.dissipation * kw << ',' << p.torque * kw << ','
-      << p.dissipation << ',' << p.torque;
-  for (const double w : p.by_class) row << ',' << w;
-  for (const double w : p.by_mode) row << ',' << w;
-  row << ',' << r.max_overlap_ratio << '\n';
+  const char* separator = "";
+  for (const double v : power_table_row(r, mass_scale_)) {
+    row << separator << v; // the revolution and the measured flag print as integers
+    separator = ",";
+  }
+  row << '\n';
   text_ += row.str();
   write_file_atomically(path_, text_);
 }

@@ -6,8 +6,14 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace millsim {
+
+// The columns of power.csv (name_unit) and one revolution's values in that order; the
+// Python module's per-revolution table has the same.
+std::vector<std::string> power_table_columns();
+std::vector<double> power_table_row(const RevolutionRecord& revolution, double mass_scale);
 
 class PowerCsv {
 public:

@@ -161,6 +161,16 @@ std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& p
   return {};
 }
 
+namespace {
+
+// Empty unless a host set it (set_host_plugin_directory).
+fs::path& host_plugin_directory() {
+  static fs::path dir;
+  return dir;
+}
+
+} // namespace
+
 PluginRegistry::PluginRegistry(std::vector<fs::path> search_path)
     : search_path_(std::move(search_path)) {
 }
@@ -173,9 +183,17 @@ std::vector<fs::path> PluginRegistry::standard_search_path(const std::vector<fs:
     while (std::getline(list, item, ':'))
       if (!item.empty()) out.emplace_back(item);
   }
-  const fs::path exe_dir = boost::dll::program_location().parent_path().string();
-  out.push_back((exe_dir / ".." / "lib" / "millsim" / "plugins").lexically_normal());
+  if (!host_plugin_directory().empty()) {
+    out.push_back(host_plugin_directory());
+  } else {
+    const fs::path exe_dir = boost::dll::program_location().parent_path().string();
+    out.push_back((exe_dir / ".." / "lib" / "millsim" / "plugins").lexically_normal());
+  }
   return out;
+}
+
+void PluginRegistry::set_host_plugin_directory(fs::path dir) {
+  host_plugin_directory() = dir.lexically_normal();
 }
 
 PluginHandle PluginRegistry::open(const fs::path& file) {

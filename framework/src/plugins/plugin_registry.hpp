@@ -65,9 +65,14 @@ public:
   explicit PluginRegistry(std::vector<std::filesystem::path> search_path);
 
   // The scene's [plugins] paths, then MILLSIM_PLUGIN_PATH (colon-separated), then the
-  // directory installed or built next to the millsim executable.
+  // directory installed or built next to the millsim executable (or the host's, below).
   static std::vector<std::filesystem::path>
   standard_search_path(const std::vector<std::filesystem::path>& scene_paths);
+
+  // For a host that is not a millsim executable (the Python module, loaded by python3): the
+  // directory its plugins are installed or built in, which then replaces the one next to
+  // the executable in every standard search path of the process.
+  static void set_host_plugin_directory(std::filesystem::path dir);
 
   // Loads NAME.so from the first directory of the search path that has it. Throws
   // PluginError when there is none (saying so when a refused file registers that name), or

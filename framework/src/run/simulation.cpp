@@ -45,6 +45,7 @@ SimulationResult simulate(const SceneSpec& scene, const MillModel& model,
   };
   const RunOutcome outcome = run_mill(engine, model.schedule, state, control);
   if (outcome == RunOutcome::stopped) save(state);
+  if (hooks.finished) hooks.finished(engine);
 
   SimulationResult result;
   result.revolutions = state.revolutions;

@@ -25,6 +25,9 @@ struct SimulationHooks {
   // stops early; may be empty.
   std::function<void(const std::string&)> checkpoint;
   int checkpoint_every = 1;
+  // Called once with the engine when the run ends, finished or stopped (the state at the
+  // end); may be empty.
+  std::function<void(const Engine&)> finished;
   // Sees every step's contacts (observe/); null: none, and the engine does no extra work.
   ContactObserver* observer = nullptr;
 };

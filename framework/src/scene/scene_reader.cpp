@@ -380,7 +380,7 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
 
 namespace millsim {
 
-SceneSpec load_scene(const std::optional<std::string>& file,
+SceneSpec load_scene(toml::table doc, const std::string& source, const fs::path& base_dir,
                      const std::vector<std::string>& overrides) {
   // A key given twice by --set is refused: silently taking the last would hide a mistake.
   std::map<std::string, std::string> given;
@@ -390,13 +390,18 @@ SceneSpec load_scene(const std::optional<std::string>& file,
       throw SceneError({"--set " + key, 0, 0}, key,
                        "given twice (" + it->second + " and " + o + "); give each key once");
   }
+  for (const auto& o : overrides)
+    apply_override(doc, o);
+  return resolve_scene(doc, source, base_dir);
+}
+
+SceneSpec load_scene(const std::optional<std::string>& file,
+                     const std::vector<std::string>& overrides) {
   const std::string source = file ? *file : standard_scene_name;
   toml::table doc =
       file ? parse_scene_file(*file) : parse_scene_text(standard_scene_text(), source);
-  for (const auto& o : overrides)
-    apply_override(doc, o);
   const fs::path base = file ? fs::absolute(*file).parent_path() : fs::current_path();
-  return resolve_scene(doc, source, base);
+  return load_scene(std::move(doc), source, base, overrides);
 }
 
 } // namespace millsim

@@ -25,6 +25,12 @@ void apply_override(toml::table& scene, std::string_view assignment);
 SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
                         const std::filesystem::path& base_dir);
 
+// A parsed scene with "KEY=VALUE" overrides applied (each key at most once), resolved;
+// `source` names it in errors, [plugins] paths are relative to `base_dir`.
+SceneSpec load_scene(toml::table doc, const std::string& source,
+                     const std::filesystem::path& base_dir,
+                     const std::vector<std::string>& overrides);
+
 // A scene file, or the built-in standard scene when `file` is empty, with "KEY=VALUE"
 // overrides applied; [plugins] paths are relative to the file's directory.
 SceneSpec load_scene(const std::optional<std::string>& file,
