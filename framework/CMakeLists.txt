@@ -205,3 +205,6 @@ foreach(room IN LISTS rooms)
          "${room}\tmillsim_${room}\t$<TARGET_PROPERTY:millsim_${room},LINK_LIBRARIES>\n")
 endforeach()
 file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/room_links.txt CONTENT "${room_links}")
+
+# The Python module (built when pybind11 is found).
+add_subdirectory(python)

@@ -78,3 +78,32 @@ add_test(NAME architecture.rooms
          COMMAND ${MILLSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_architecture.py
                  ${PROJECT_SOURCE_DIR}/docs/architecture.md ${PROJECT_SOURCE_DIR}/framework/src
                  ${PROJECT_BINARY_DIR}/room_links.txt)
+
+# The Python module against the CLI of the same build (framework/python). A build configured
+# without it (no pybind11) skips this test, saying why.
+if(MILLSIM_WITH_PYTHON)
+  add_test(NAME python.module
+           COMMAND ${MILLSIM_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_module.py
+                   $<TARGET_FILE:millsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python_check)
+  set_tests_properties(python.module PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  add_test(NAME python.installed
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_installed.sh ${MILLSIM_PYTHON_EXECUTABLE}
+                   ${PROJECT_BINARY_DIR} ${MILLSIM_PYTHON_INSTALL_DIR})
+  set_tests_properties(python.installed PROPERTIES TIMEOUT 300)
+  # The notebooks of examples/notebooks/ executed (Debian python3-nbconvert, python3-ipykernel,
+  # python3-matplotlib); any error in a cell fails the test.
+  file(GLOB notebooks ${PROJECT_SOURCE_DIR}/examples/notebooks/*.ipynb)
+  foreach(notebook IN LISTS notebooks)
+    get_filename_component(name ${notebook} NAME_WE)
+    add_test(NAME python.notebook.${name}
+             COMMAND ${MILLSIM_PYTHON_EXECUTABLE} -m nbconvert --to notebook --execute ${notebook}
+                     --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks)
+    set_tests_properties(python.notebook.${name} PROPERTIES TIMEOUT 600
+                         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  endforeach()
+else()
+  add_test(NAME python.module
+           COMMAND sh -c "echo 'skipped: configured without the Python module (MILLSIM_WITH_PYTHON is OFF: no pybind11; Debian: pybind11-dev)'; exit 77")
+  set_tests_properties(python.module PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -9,12 +9,14 @@
 namespace millsim {
 
 std::vector<std::string> power_table_columns() {
-  std::vector<std::string> columns{"revolution",    "measured",
-                                   "t_begin_s",     "t_end_s",
-                                   "mill_power_kw", "mill_torque_power_kw",
+  std::vector<std::string> columns{"revolution",          "measured",
+                                   "t_begin_s",           "t_end_s",
+                                   "mill_power_kw",       "mill_torque_power_kw",
                                    "slice_dissipation_w", "slice_torque_power_w"};
-  for (const char* c : pair_class_names) columns.push_back(std::string(c).append("_w"));
-  for (const char* m : dissipation_mode_names) columns.push_back(std::string(m).append("_w"));
+  for (const char* c : pair_class_names)
+    columns.push_back(std::string(c).append("_w"));
+  for (const char* m : dissipation_mode_names)
+    columns.push_back(std::string(m).append("_w"));
   columns.emplace_back("max_overlap_ratio");
   return columns;
 }
@@ -22,8 +24,9 @@ std::vector<std::string> power_table_columns() {
 std::vector<double> power_table_row(const RevolutionRecord& r, double mass_scale) {
   const RevolutionPower p = revolution_power(r);
   const double kw = mill_kw_per_slice_w(mass_scale);
-  std::vector<double> row{static_cast<double>(r.index), r.measured ? 1.0 : 0.0, r.t_begin,
-                          r.t_end, p.dissipation * kw, p.torque * kw, p.dissipation, p.torque};
+  std::vector<double> row{
+      static_cast<double>(r.index), r.measured ? 1.0 : 0.0, r.t_begin,     r.t_end,
+      p.dissipation * kw,           p.torque * kw,          p.dissipation, p.torque};
   row.insert(row.end(), p.by_class.begin(), p.by_class.end());
   row.insert(row.end(), p.by_mode.begin(), p.by_mode.end());
   row.push_back(r.max_overlap_ratio);

@@ -26,9 +26,9 @@ std::filesystem::path fresh_power_csv(const std::filesystem::path& dir) {
 
 RunDirectory::RunDirectory(std::filesystem::path dir, const SceneSpec& scene,
                            const MillModel& model, bool resume)
-    : dir_(std::move(dir)), checkpoint_file_(dir_ / "checkpoint.bin"), scene_(scene),
-      model_(model), resume_from_(resume ? read_checkpoint(checkpoint_file_) : std::nullopt),
-      lock_(dir_), csv_(fresh_power_csv(dir_), model.mass_scale) {
+    : dir_(std::move(dir)), checkpoint_file_(dir_ / "checkpoint.bin"), scene_(scene), model_(model),
+      resume_from_(resume ? read_checkpoint(checkpoint_file_) : std::nullopt), lock_(dir_),
+      csv_(fresh_power_csv(dir_), model.mass_scale) {
   if (scene.output.any()) observers_.emplace(scene, model, dir_);
 }
 

@@ -1,0 +1,189 @@
+#!/usr/bin/env python3
+"""The Python module millsim against the CLI of the same build.
+
+usage: test_python_module.py MILLSIM_CLI SOURCE_DIR WORK_DIR   (PYTHONPATH=build/python)
+"""
+import csv
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import tomllib
+import unittest
+from pathlib import Path
+
+import numpy as np
+
+import millsim
+
+CLI, SOURCE, WORK = (Path(a).resolve() for a in sys.argv[1:4])
+STANDARD = SOURCE / "examples" / "scenes" / "standard.toml"
+SMALL = SOURCE / "tests" / "scenes" / "small_mill.toml"
+
+
+def fresh(name):
+    d = WORK / name
+    shutil.rmtree(d, ignore_errors=True)
+    return d
+
+
+class StandardScene(unittest.TestCase):
+    """One run of the standard scene (2 measured revolutions) from Python and from the CLI."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.cli_dir, cls.py_dir = fresh("cli_standard"), fresh("py_standard")
+        subprocess.run([CLI, "run", STANDARD, "--set", "run.revolutions=2", "--output",
+                        cls.cli_dir], check=True, capture_output=True)
+        cls.calls = []
+        scene = millsim.Scene.from_file(STANDARD).set("run.revolutions", 2)
+        cls.result = millsim.run(scene, output=cls.py_dir,
+                                 progress=lambda **p: cls.calls.append(p))
+
+    def test_power_csv_is_byte_identical_to_the_cli(self):
+        self.assertEqual((self.py_dir / "power.csv").read_bytes(),
+                         (self.cli_dir / "power.csv").read_bytes())
+
+    def test_result_mirrors_summary_json(self):
+        summary = json.loads((self.cli_dir / "summary.json").read_text())
+        for key in ("power_kw", "power_kw_ci95", "power_torque_kw", "slice_power_w", "balls",
+                    "steps", "simulated_s", "mill_diameter_m", "filling", "complete"):
+            self.assertEqual(getattr(self.result, key), summary[key], key)
+
+    def test_revolution_table_is_power_csv(self):
+        csv = np.genfromtxt(self.cli_dir / "power.csv", delimiter=",", names=True)
+        table = self.result.revolutions
+        self.assertEqual(table.dtype.names, csv.dtype.names)
+        self.assertEqual(len(table), 2 + 2)  # settle_revolutions + revolutions
+        for name in table.dtype.names:  # the CSV holds 10 significant digits
+            np.testing.assert_allclose(table[name].astype(float), csv[name], rtol=1e-9,
+                                       err_msg=name)
+        self.assertEqual(table["measured"].tolist(), [False, False, True, True])
+        # Each row's split by pair class and by mode adds up to its dissipation.
+        total = table["slice_dissipation_w"]
+        for parts in (("ball_ball_w", "ball_shell_w", "ball_lifter_w"),
+                      ("normal_damping_w", "tangential_damping_w", "friction_slip_w")):
+            np.testing.assert_allclose(sum(table[c] for c in parts), total, rtol=1e-12)
+        # The summary's power is the mean over the measured revolutions' eighths, which differs
+        # from the mean of their rows only by the eighths' slightly unequal durations.
+        kw = table["mill_power_kw"][table["measured"]]
+        self.assertAlmostEqual(kw.mean(), self.result.power_kw, delta=1e-4 * kw.mean())
+
+    def test_ball_arrays_have_shapes_and_units(self):
+        b, n = self.result.state, self.result.balls
+        self.assertEqual(b.position.shape, (n, 2))
+        self.assertEqual(b.velocity.shape, (n, 2))
+        self.assertEqual(b.spin.shape, (n,))
+        # radii [m] are half the scene's diameters, each size present
+        sizes = {d / 2 for d, _ in tomllib.loads(STANDARD.read_text())["charge"]["sizes"]}
+        self.assertEqual(set(np.round(b.radius, 12)), {round(r, 12) for r in sizes})
+        # every ball inside the shell (radius 0.381 m) with its whole disc
+        reach = np.hypot(b.position[:, 0], b.position[:, 1]) + b.radius
+        self.assertLessEqual(reach.max(), 0.381 * (1 + 1e-3))
+        # mass [kg] of a steel sphere of that radius
+        np.testing.assert_allclose(b.mass, 7850.0 * 4 / 3 * np.pi * b.radius ** 3, rtol=1e-12)
+
+    def test_progress_is_called_with_growing_time(self):
+        self.assertGreater(len(self.calls), 0)
+        times = [c["time_s"] for c in self.calls]
+        self.assertEqual(times, sorted(times))
+        self.assertLessEqual(times[-1], self.calls[0]["end_time_s"])
+        self.assertEqual({c["end_time_s"] for c in self.calls}, {self.calls[0]["end_time_s"]})
+
+
+class Scenes(unittest.TestCase):
+    def test_bad_key_names_file_line_and_key_as_the_cli_does(self):
+        text = STANDARD.read_text().replace("filling = 0.35", "filing = 0.35")
+        bad = fresh("bad_key")
+        bad.mkdir(parents=True)
+        path = bad / "bad.toml"
+        path.write_text(text)
+        line = 1 + text.splitlines().index(next(l for l in text.splitlines()
+                                                if l.startswith("filing")))
+        with self.assertRaises(millsim.SceneError) as caught:
+            millsim.Scene.from_file(path).check()
+        e = caught.exception
+        self.assertIsInstance(e, ValueError)
+        self.assertEqual((e.file, e.line, e.key), (str(path), line, "charge.filing"))
+        self.assertIn(f"{path}:{line}:", str(e))
+        self.assertIn("charge.filing", str(e))
+        self.assertIn("did you mean 'filling'", str(e))
+        cli = subprocess.run([CLI, "check", path], capture_output=True, text=True)
+        self.assertEqual(cli.returncode, 2)
+        self.assertIn(str(e), cli.stderr)
+
+    def test_from_dict_and_set_resolve_as_the_file_and_set_do(self):
+        tables = tomllib.loads(STANDARD.read_text())
+        from_dict = millsim.Scene.from_dict(tables).set("charge.filling", 0.4).check()
+        from_file = millsim.Scene.from_file(STANDARD).set("charge.filling", 0.4).check()
+        self.assertEqual(from_dict, from_file)
+        self.assertEqual(from_dict["charge"]["filling"], 0.4)
+        # a later set replaces the earlier one
+        s = millsim.Scene.from_file(STANDARD).set("charge.filling", 0.5).set("charge.filling", 0.3)
+        self.assertEqual(s.check()["charge"]["filling"], 0.3)
+
+    def test_a_bad_value_set_names_the_key(self):
+        with self.assertRaises(millsim.SceneError) as caught:
+            millsim.Scene.from_file(STANDARD).set("charge.filling", 2.0).check()
+        self.assertEqual(caught.exception.key, "charge.filling")
+        with self.assertRaises(TypeError):
+            millsim.Scene.from_dict({"mill": {"diameter": object()}})
+
+
+class Sweep(unittest.TestCase):
+    def test_sweep_table_is_the_cli_results_csv(self):
+        work = fresh("sweep")
+        work.mkdir(parents=True)
+        study = work / "study.toml"
+        study.write_text(f'base = "{SMALL}"\n[[axis]]\nkey = "charge.filling"\n'
+                         'values = [0.25, 0.35]\n')
+        subprocess.run([CLI, "sweep", study, "--output", work / "cli", "--jobs", "2"],
+                       check=True, capture_output=True)
+        table = millsim.sweep(study, output=work / "py", jobs=2)
+        with open(work / "cli" / "results.csv", newline="") as f:
+            header, *rows = list(csv.reader(f))
+        self.assertEqual(list(table.dtype.names), header)
+        self.assertEqual(len(table), len(rows))
+        np.testing.assert_array_equal(table["charge.filling"], [0.25, 0.35])
+        for j, name in enumerate(header):
+            if "wall" in name:  # wall time differs between two runs of the same code
+                continue
+            cells = [r[j] for r in rows]
+            expected = cells if table.dtype[name].kind == "U" else [float(c) for c in cells]
+            self.assertEqual(table[name].tolist(), expected, name)
+        # without an output directory: a temporary one, the same figures
+        again = millsim.sweep(study, jobs=1)
+        np.testing.assert_array_equal(again["power_kw"], table["power_kw"])
+
+
+class Interrupt(unittest.TestCase):
+    def test_ctrl_c_stops_cleanly_and_resume_completes_identically(self):
+        whole, split = fresh("small_whole"), fresh("small_split")
+        millsim.run(SMALL, output=whole)
+        # SIGINT from another thread once the run is under way (the engine holds no GIL), as
+        # Ctrl-C would send it
+        started = threading.Event()
+
+        def interrupt():
+            started.wait()
+            os.kill(os.getpid(), signal.SIGINT)
+
+        thread = threading.Thread(target=interrupt)
+        thread.start()
+        with self.assertRaises(KeyboardInterrupt):
+            millsim.run(SMALL, output=split, progress=lambda **p: started.set())
+        thread.join()
+        summary = json.loads((split / "summary.json").read_text())
+        self.assertFalse(summary["complete"])
+        self.assertTrue((split / "checkpoint.bin").exists())
+        resumed = millsim.run(SMALL, output=split, resume=True)
+        self.assertTrue(resumed.complete)
+        self.assertEqual((split / "power.csv").read_bytes(), (whole / "power.csv").read_bytes())
+        self.assertFalse((split / "checkpoint.bin").exists())
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
