@@ -125,6 +125,15 @@ class Scenes(unittest.TestCase):
         s = millsim.Scene.from_file(STANDARD).set("charge.filling", 0.5).set("charge.filling", 0.3)
         self.assertEqual(s.check()["charge"]["filling"], 0.3)
 
+    def test_a_scene_file_is_read_once(self):
+        d = fresh("read_once")
+        d.mkdir(parents=True)
+        path = d / "scene.toml"
+        shutil.copy(STANDARD, path)
+        scene = millsim.Scene.from_file(path)
+        path.unlink()
+        self.assertEqual(scene.check(), millsim.Scene.from_file(STANDARD).check())
+
     def test_a_bad_value_set_names_the_key(self):
         with self.assertRaises(millsim.SceneError) as caught:
             millsim.Scene.from_file(STANDARD).set("charge.filling", 2.0).check()

@@ -17,7 +17,7 @@ namespace millsim::python {
 // A scene as Python holds it: the parsed document and the keys set on it, resolved (plugins
 // loaded, every key checked) only when checked or run, exactly as `millsim run FILE --set`.
 struct Scene {
-  // Parses the document: a file is read again each time, because only a freshly parsed
+  // Parses the document (a file's text as read once) afresh each time: only a freshly parsed
   // table knows the lines of its keys (toml++ keeps source regions when a node is moved,
   // not when it is copied).
   std::function<toml::table()> document;

@@ -3,6 +3,8 @@
 #include "bindings.hpp"
 #include "python_toml.hpp"
 
+#include "scene/input_file.hpp"
+#include "scene/resource_limits.hpp"
 #include "scene/scene_reader.hpp"
 #include "setup/mill_setup.hpp"
 
@@ -29,14 +31,17 @@ void bind_scene(py::module_& m) {
       .def_static(
           "from_file",
           [](const fs::path& path) {
-            parse_scene_file(path); // syntax errors now
-            return Scene{[path] { return parse_scene_file(path); },
-                         path.string(),
+            // Read once, parsed again for each check or run (see Scene::document).
+            const std::string text =
+                read_input_file(path, "", "scene file", resource_limit(Resource::input_bytes));
+            const std::string source = path.string();
+            parse_scene_text(text, source); // syntax errors now
+            return Scene{[text, source] { return parse_scene_text(text, source); },
+                         source,
                          fs::absolute(path).parent_path(),
                          {}};
           },
-          py::arg("path"),
-          "A scene file (TOML), read again when checked or run; syntax errors raise SceneError")
+          py::arg("path"), "A scene file (TOML); syntax errors raise SceneError")
       .def_static(
           "from_dict",
           [](const py::dict& d, const std::optional<fs::path>& base_dir) {
