@@ -7,14 +7,26 @@
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
-set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.6 CONFIG QUIET)
-option(MILLSIM_WITH_PYTHON "The Python module millsim (needs pybind11)" ${pybind11_FOUND})
+# Python's headers first: pybind11 alone (Debian's pybind11-dev does not pull python3-dev)
+# would stop the configuration where they are missing.
+find_package(Python 3.7 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python_FOUND AND pybind11_FOUND)
+  set(python_module_found ON)
+else()
+  set(python_module_found OFF)
+endif()
+option(MILLSIM_WITH_PYTHON "The Python module millsim (needs pybind11 and Python's headers)"
+       ${python_module_found})
 if(NOT MILLSIM_WITH_PYTHON)
   return()
 endif()
-if(NOT pybind11_FOUND)
-  message(FATAL_ERROR "MILLSIM_WITH_PYTHON is ON but no pybind11 was found (Debian: pybind11-dev)")
+if(NOT python_module_found)
+  message(FATAL_ERROR "MILLSIM_WITH_PYTHON is ON but pybind11 or Python's headers were not "
+                      "found (Debian: pybind11-dev, python3-dev)")
 endif()
 
 # The interpreter the module is built for, for the tests.
