@@ -130,6 +130,7 @@ millsim_room(output
 # The run protocol: a scene to its power figures, checkpoints, convergence runs.
 millsim_room(run
   SOURCES src/run/mill_run.cpp src/run/simulation.cpp src/run/convergence.cpp src/run/checkpoint.cpp
+          src/run/run_directory.cpp
   ROOMS output setup scene core
   PRIVATE fmt::fmt)
 target_compile_definitions(millsim_run PRIVATE MILLSIM_VERSION="${PROJECT_VERSION}")
@@ -205,3 +206,6 @@ foreach(room IN LISTS rooms)
          "${room}\tmillsim_${room}\t$<TARGET_PROPERTY:millsim_${room},LINK_LIBRARIES>\n")
 endforeach()
 file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/room_links.txt CONTENT "${room_links}")
+
+# The Python module (built when pybind11 is found).
+add_subdirectory(python)

@@ -3,35 +3,21 @@
 #include "cli/progress.hpp"
 #include "cli/stop_signal.hpp"
 #include "cli/time_step_warning.hpp"
-#include "io/atomic_file.hpp"
-#include "output/observer_set.hpp"
-#include "output/output_lock.hpp"
-#include "output/power_csv.hpp"
 #include "output/summary.hpp"
 #include "draw/scene_view.hpp"
 #include "draw/snapshot_writer.hpp"
 #include "run/checkpoint.hpp"
-#include "run/simulation.hpp"
-#include "scene/input_file.hpp"
+#include "run/run_directory.hpp"
 #include "scene/resource_limits.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 namespace millsim::cli {
-
 namespace {
-
-std::optional<std::string> read_checkpoint(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::exists(std::filesystem::symlink_status(file, ec))) return std::nullopt;
-  return read_input_file(file, "--resume", "checkpoint", resource_limit(Resource::memory));
-}
 
 // What the pictures would write is bounded like the rest.
 void check_frame_count(const RunOptions& options, const SceneSpec& scene) {
@@ -41,17 +27,6 @@ void check_frame_count(const RunOptions& options, const SceneSpec& scene) {
                         (options.snapshot_every > 0.0 ? end_time / options.snapshot_every : 0.0);
   check_resource(Resource::frames, frames, {"--snapshot-every", 0, 0}, "--snapshot-every",
                  fmt::format("PNG frames over the run's {:.3g} s", end_time));
-}
-
-// The checkpoint --resume continues from; none, with a note, when the directory holds none.
-std::optional<std::string> resume_point(const RunOptions& options,
-                                        const std::filesystem::path& checkpoint_file) {
-  if (!options.resume) return std::nullopt;
-  std::optional<std::string> from = read_checkpoint(checkpoint_file);
-  if (!from)
-    fmt::print(stderr, "millsim: no checkpoint in {}; starting from the beginning\n",
-               checkpoint_file.parent_path().string());
-  return from;
 }
 
 // The PNG frames --snapshot and --snapshot-every ask for: the writer, in `snapshots`, and the
@@ -71,34 +46,23 @@ TimedHook start_snapshots(std::optional<render::SnapshotWriter>& snapshots,
   return {writer.first_time(), [&writer](const Engine& e) { return writer.write(e); }};
 }
 
-// What a run leaves: summary.json (incomplete when stopped), the observers' results and, for
-// a finished run, the terminal summary; the checkpoint goes once the run is finished.
-int finish_run(const SceneSpec& scene, const MillModel& model, const SimulationResult& result,
-               std::optional<observe::ObserverSet>& observers,
-               const std::optional<render::SnapshotWriter>& snapshots,
-               const std::filesystem::path& dir, const std::filesystem::path& checkpoint_file) {
-  toml::table summary = summary_table(scene, model, result.power, result.timing);
-  summary.insert("complete", result.complete);
-  if (observers) {
-    observers->write_results();
-    summary.insert("observers", observers->summary());
-  }
-  write_file_atomically(dir / "summary.json", summary_json(summary));
+// What the terminal says once a run's directory is written: where to resume a stopped run,
+// or the summary and the files of a finished one.
+int report_run(const SceneSpec& scene, const MillModel& model, const SimulationResult& result,
+               const RunDirectory& directory, const std::string& dir,
+               const std::optional<render::SnapshotWriter>& snapshots) {
   if (!result.complete) {
     fmt::print(stderr,
                "millsim: stopped by signal {} after {} revolutions; wrote {} and an incomplete "
                "summary; continue with --resume\n",
-               stop_signal(), result.revolutions.size(), checkpoint_file.string());
+               stop_signal(), result.revolutions.size(), directory.checkpoint_file().string());
     return 128 + stop_signal();
   }
-  std::filesystem::remove(checkpoint_file);
   fmt::print("{}", summary_text(scene, model, result.power, result.timing));
-  fmt::print("  wrote {}/summary.json and power.csv\n", dir.string());
-  if (observers)
-    for (const std::string& f : observers->files())
-      fmt::print("  wrote {}/{}\n", dir.string(), f);
+  fmt::print("  wrote {}/summary.json and power.csv\n", dir);
+  for (const std::string& f : directory.observer_files()) fmt::print("  wrote {}/{}\n", dir, f);
   if (snapshots)
-    fmt::print("  wrote {} frames to {}/snapshots/\n", snapshots->frames(), dir.string());
+    fmt::print("  wrote {} frames to {}/snapshots/\n", snapshots->frames(), dir);
   return exit_ok;
 }
 
@@ -113,55 +77,36 @@ int run_command(const RunOptions& options) {
   check_frame_count(options, scene);
 
   const std::filesystem::path dir(options.output);
-  const std::filesystem::path checkpoint_file = dir / "checkpoint.bin";
-  const std::optional<std::string> resume_from = resume_point(options, checkpoint_file);
-  const OutputLock lock(dir);                    // a second run into the same directory refuses
-  std::filesystem::remove(dir / "summary.json"); // never leave a stale result beside new rows
-  PowerCsv csv(dir / "power.csv", model.mass_scale);
+  RunDirectory directory(dir, scene, model, options.resume);
+  if (options.resume && !directory.resume_from())
+    fmt::print(stderr, "millsim: no checkpoint in {}; starting from the beginning\n",
+               dir.string());
 
   std::optional<render::SnapshotWriter> snapshots;
   const TimedHook timed = start_snapshots(snapshots, options, scene, model, dir);
 
-  std::optional<observe::ObserverSet> observers; // what [output] switches on
-  if (scene.output.any()) observers.emplace(scene, model, dir);
-
   fmt::print(stderr, "millsim: {} balls in a {:.3f} m mill at {:.1f} rpm; output in {}\n",
              model.balls, scene.mill_diameter, scene.mill_rpm, dir.string());
   Progress progress(stderr);
-  std::vector<RevolutionRecord> so_far;
-  double running_kw = 0.0;
   const double kw = mill_kw_per_slice_w(model.mass_scale);
-  auto record = [&](const RevolutionRecord& r) {
-    so_far.push_back(r);
-    csv.add(r);
-    running_kw = power_figures(so_far).dissipation.mean * kw;
-  };
   SimulationHooks hooks;
-  hooks.progress = [&](const RunProgress& p) { progress.update(p, running_kw); };
+  hooks.progress = [&](const RunProgress& p) { progress.update(p, directory.running_kw()); };
   hooks.revolution = [&](const RevolutionRecord& r) {
-    record(r);
     progress.revolution(r.index, r.measured, revolution_power(r).dissipation * kw);
-    if (observers && r.measured) observers->write_results(); // an interrupted run keeps them
   };
   hooks.resumed = [&](const std::vector<RevolutionRecord>& done) {
-    for (const auto& r : done)
-      record(r);
     fmt::print(stderr, "millsim: resuming after {} revolutions\n", done.size());
   };
   hooks.should_stop = [] { return stop_signal() != 0; };
-  hooks.checkpoint = [&](const std::string& bytes) {
-    write_file_atomically(checkpoint_file, bytes);
-  };
-  hooks.checkpoint_every = options.checkpoint_every;
   hooks.timed = timed;
-  hooks.observer = observers ? &*observers : nullptr;
+  directory.attach(hooks, options.checkpoint_every);
 
   install_stop_handlers();
   SimulationResult result;
   try {
-    result = simulate(scene, model, hooks, resume_from);
+    result = simulate(scene, model, hooks, directory.resume_from());
   } catch (const CheckpointError& e) {
-    fmt::print(stderr, "millsim: {}: {}\n", checkpoint_file.string(), e.what());
+    fmt::print(stderr, "millsim: {}: {}\n", directory.checkpoint_file().string(), e.what());
     return exit_bad_input;
   } catch (const InstabilityError& e) {
     progress.finish();
@@ -172,7 +117,8 @@ int run_command(const RunOptions& options) {
     return exit_unstable;
   }
   progress.finish();
-  return finish_run(scene, model, result, observers, snapshots, dir, checkpoint_file);
-}
 
+  directory.finish(result);
+  return report_run(scene, model, result, directory, dir.string(), snapshots);
+}
 } // namespace millsim::cli
