@@ -10,7 +10,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/millsim_sdk.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
-for header in plugin_api.h sdk.hpp sdk_liner.hpp sdk_contact.hpp; do
+for header in plugin_api.h sdk.hpp sdk_vec3.hpp sdk_liner.hpp sdk_contact.hpp; do
   test -f "$work/prefix/include/millsim/$header" || { echo "not installed: $header"; exit 1; }
 done
 

@@ -8,6 +8,7 @@
 // a liquid bridge or of van der Waals attraction, e.g. Seville, Willett & Knight, Powder
 // Technol. 113 (2000) 261-268). With f_c = 0 this is the linear law of Cundall & Strack (1979).
 // Friction acts on the repulsive part of the normal force only.
+// In 3D (force_3d below) the same law on vectors in the contact plane.
 
 // The SDK: sdk.hpp turns the struct below into a plugin; sdk_contact.hpp has the energy-safe
 // Coulomb spring and rolling resistance as building blocks.
@@ -51,6 +52,14 @@ struct LinearCohesion {
       {"shear_displacement", "m", +1},
   };
 
+  // The same memory for 3D scenes (ABI 1.2): a TANGENT_VECTOR slot is three doubles (x, y, z)
+  // that millsim turns into the current contact plane before every step, keeping its length;
+  // a SCALAR slot is one double left as the law wrote it. The shear displacement vector
+  // changes sign when i and j swap (parity -1), unlike its 2D component along t = z x n.
+  static constexpr millsim_history_spec_3d history_3d[] = {
+      {"shear_displacement", "m", -1, MILLSIM_HISTORY_TANGENT_VECTOR},
+  };
+
   // Constants of one material pair, derived once by prepare(): a plain struct of doubles.
   struct Prepared {
     double k_n;  // [N/m]
@@ -71,20 +80,39 @@ struct LinearCohesion {
     return {};
   }
 
-  // One contact: inputs in `c` (overlap, rates, r_eff, m_eff, dt; see millsim/plugin_api.h
-  // for the sign conventions), history in/out, forces and dissipated work out. Called for
-  // every contact of a batch; must not throw.
-  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
-                    millsim::sdk::ContactOutput& out) noexcept {
+  // The normal force and the dashpot's work, shared by force() and force_3d(); returns the
+  // repulsive part k_n delta + gamma_n d(delta)/dt [N], on which friction acts.
+  template <class Input, class Output>
+  static double normal_force(const Prepared& p, const Input& c, Output& out) noexcept {
     const double gamma_n = 2.0 * p.zeta * std::sqrt(p.k_n * c.m_eff);
     const double damping_n = gamma_n * c.overlap_rate;
     const double repulsion = p.k_n * c.overlap + damping_n;
     out.force_normal = repulsion - p.f_c;
     out.work_normal_damping = damping_n * c.overlap_rate * c.dt; // the dashpot's work [J]
+    return repulsion;
+  }
 
-    const double f_max = p.mu * std::max(repulsion, 0.0);
+  // One contact: inputs in `c` (overlap, rates, r_eff, m_eff, dt; see millsim/plugin_api.h
+  // for the sign conventions), history in/out, forces and dissipated work out. Called for
+  // every contact of a batch; must not throw.
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+                    millsim::sdk::ContactOutput& out) noexcept {
+    const double f_max = p.mu * std::max(normal_force(p, c, out), 0.0);
     const double gamma_t = 2.0 * p.zeta * std::sqrt(p.k_t * c.m_eff);
     millsim::sdk::coulomb_spring_dashpot(p.k_t, gamma_t, f_max, c, history[0], out);
+  }
+
+  // One 3D contact (optional: without force_3d the law runs 2D scenes only). Vectors are
+  // millsim::sdk::Vec3: the normal n, the tangential velocity in the contact plane, the
+  // relative spin omega_i - omega_j; out: F_n, the tangential force vector and a torque
+  // vector on i (none here). See docs/writing-a-contact-law.md, "Contacts in 3D".
+  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c, double* history,
+                       millsim::sdk::ContactOutput3d& out) noexcept {
+    const double f_max = p.mu * std::max(normal_force(p, c, out), 0.0);
+    const double gamma_t = 2.0 * p.zeta * std::sqrt(p.k_t * c.m_eff);
+    millsim::sdk::Vec3 xi = millsim::sdk::Vec3::load(history); // slots 0..2 of the row
+    millsim::sdk::coulomb_spring_dashpot_3d(p.k_t, gamma_t, f_max, c, xi, out);
+    xi.store(history);
   }
 
   // For a head-on impact: contact duration and the largest stable time step, which millsim

@@ -36,6 +36,13 @@
 //   Mindlin's micro-slip and is booked as friction slip. Then the Coulomb rule of the
 //   linear law applies (millsim/sdk_contact.hpp), so unloading never creates energy.
 // - Work done against rolling resistance is booked as friction slip.
+//
+// In 3D (force_3d, ABI 1.2) the same law on vectors in the contact plane: xi is a tangent
+// vector (the host turns it into the current contact plane before each step, keeping its
+// length) and the micro-slip rule scales it as a whole; the Coulomb rules and the rolling
+// torque are the 3D siblings in millsim/sdk_contact.hpp (the torque opposes the part of
+// omega_i - omega_j in the contact plane; twisting is not resisted). A 3D contact whose
+// vectors lie along t = z x n, spin along z, gives the 2D numbers.
 #include <millsim/sdk.hpp>
 #include <millsim/sdk_contact.hpp>
 
@@ -48,7 +55,7 @@ namespace {
 
 struct HertzMindlin {
   static constexpr const char* name = "hertz_mindlin";
-  static constexpr const char* version = "1.1.0";
+  static constexpr const char* version = "1.2.0";
   static constexpr const char* summary =
       "Hertz normal force with viscoelastic damping, Mindlin shear stiffness, Coulomb cap";
   static constexpr const char* reference =
@@ -74,6 +81,13 @@ struct HertzMindlin {
   static constexpr millsim_history_spec history[] = {
       {"shear_displacement", "m", +1},
       {"shear_stiffness", "N/m", +1}, // k_t of the last step, to tell loading from unloading
+  };
+
+  // The vector xi changes sign when i and j swap (the 2D scalar is its component along
+  // t = z x n, and t changes sign too); k_t does not.
+  static constexpr millsim_history_spec_3d history_3d[] = {
+      {"shear_displacement", "m", -1, MILLSIM_HISTORY_TANGENT_VECTOR},
+      {"shear_stiffness", "N/m", +1, MILLSIM_HISTORY_SCALAR},
   };
 
   struct Prepared {
@@ -106,8 +120,9 @@ struct HertzMindlin {
     return {};
   }
 
-  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
-                    millsim::sdk::ContactOutput& out) noexcept {
+  // The normal force and its damping work, the same in 2D and 3D; returns k_t [N/m].
+  template <class Input, class Output>
+  static double normal_force(const Prepared& p, const Input& c, Output& out) noexcept {
     const double delta = std::max(c.overlap, 0.0);
     const double sqrt_delta = std::sqrt(delta);
     const double k_h = 4.0 / 3.0 * p.e_star * std::sqrt(c.r_eff); // [N/m^1.5]
@@ -117,8 +132,12 @@ struct HertzMindlin {
     if (p.clamp != 0.0 && spring_n + damping_n < 0.0) damping_n = -spring_n; // F_n = 0
     out.force_normal = spring_n + damping_n;
     out.work_normal_damping = damping_n * c.overlap_rate * c.dt;
+    return 8.0 * p.g_star * std::sqrt(c.r_eff * delta);
+  }
 
-    const double k_t = 8.0 * p.g_star * std::sqrt(c.r_eff * delta);
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+                    millsim::sdk::ContactOutput& out) noexcept {
+    const double k_t = normal_force(p, c, out);
     double& xi = history[0];
     double& k_t_old = history[1];
     if (k_t_old > k_t) {
@@ -139,6 +158,33 @@ struct HertzMindlin {
       xi = 0.0; // no overlap: the spring is gone (its energy was booked above)
     }
     millsim::sdk::rolling_resistance(p.mu_r, c, out);
+  }
+
+  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c, double* history,
+                       millsim::sdk::ContactOutput3d& out) noexcept {
+    using millsim::sdk::Vec3;
+    const double k_t = normal_force(p, c, out);
+    Vec3 xi = Vec3::load(history);
+    double& k_t_old = history[3];
+    const double length = millsim::sdk::norm(xi);
+    // Micro-slip as in force(), on the length of xi (the same numbers on an axis).
+    if (k_t_old > k_t) {
+      out.work_friction_slip += 0.5 * (k_t_old - k_t) * length * length;
+    } else if (k_t_old > 0.0) {
+      const double new_length = length * k_t_old / k_t;
+      out.work_friction_slip += 0.5 * (k_t_old * length * length - k_t * new_length * new_length);
+      xi = xi * k_t_old / k_t;
+    }
+    k_t_old = k_t;
+    const double f_max = p.mu * std::max(out.force_normal, 0.0);
+    if (k_t > 0.0) {
+      const double gamma_t = p.alpha_t * std::sqrt(c.m_eff * k_t);
+      millsim::sdk::coulomb_spring_dashpot_3d(k_t, gamma_t, f_max, c, xi, out);
+    } else {
+      xi = Vec3{}; // no overlap: the spring is gone (its energy was booked above)
+    }
+    xi.store(history);
+    millsim::sdk::rolling_resistance_3d(p.mu_r, c, out);
   }
 
   // Elastic Hertz impact at v: largest overlap delta_max = (5 m v^2 / (4 k_H))^(2/5) and

@@ -10,6 +10,15 @@
 //             T = -mu_r max(F_n, 0) r_eff sign(omega_rel) (Ai et al., Powder Technol. 2011),
 //             see millsim/sdk_contact.hpp.
 //
+// In 3D (force_3d, ABI 1.2) the same law on vectors in the contact plane: the shear
+// displacement xi is a tangent vector (the host turns it into the current contact plane
+// before each step, keeping its length), F_t = -k_t xi - gamma_t v_t with the same Coulomb
+// rules on |F_t|, and the rolling torque opposes the relative rolling angular velocity
+// omega_roll = (omega_i - omega_j) - ((omega_i - omega_j) . n) n:
+// T = -mu_r max(F_n, 0) r_eff omega_roll / |omega_roll| on i, -T on j. Twisting (the spin
+// about n) is not resisted. A 3D contact whose vectors lie along t = z x n, spin along z,
+// gives the 2D numbers.
+//
 // Modelling choices a user should know:
 // - clamp_normal_force = 0 (default): the normal force is not clamped at zero, so near
 //   separation the dashpot may pull a little. Then the restitution of a normal impact is
@@ -41,7 +50,7 @@ namespace {
 
 struct LinearSpringDashpot {
   static constexpr const char* name = "linear_spring_dashpot";
-  static constexpr const char* version = "1.2.0";
+  static constexpr const char* version = "1.3.0";
   static constexpr const char* summary =
       "linear normal and shear springs with dashpots, Coulomb cap on the shear force";
   static constexpr const char* reference =
@@ -68,6 +77,12 @@ struct LinearSpringDashpot {
       {"shear_displacement", "m", +1},
   };
 
+  // The vector changes sign when i and j swap (the scalar of 2D is its component along
+  // t = z x n, and t changes sign too).
+  static constexpr millsim_history_spec_3d history_3d[] = {
+      {"shear_displacement", "m", -1, MILLSIM_HISTORY_TANGENT_VECTOR},
+  };
+
   struct Prepared {
     double k_n;  // [N/m]
     double k_t;  // [N/m]
@@ -91,19 +106,35 @@ struct LinearSpringDashpot {
     return {};
   }
 
-  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
-                    millsim::sdk::ContactOutput& out) noexcept {
+  // The normal force and its damping work, the same in 2D and 3D.
+  template <class Input, class Output>
+  static void normal_force(const Prepared& p, const Input& c, Output& out) noexcept {
     const double gamma_n = 2.0 * p.zeta * std::sqrt(p.k_n * c.m_eff);
     const double spring_n = p.k_n * c.overlap;
     double damping_n = gamma_n * c.overlap_rate;
     if (p.clamp != 0.0 && spring_n + damping_n < 0.0) damping_n = -spring_n; // F_n = 0
     out.force_normal = spring_n + damping_n;
     out.work_normal_damping = damping_n * c.overlap_rate * c.dt;
+  }
 
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+                    millsim::sdk::ContactOutput& out) noexcept {
+    normal_force(p, c, out);
     const double f_max = p.mu * std::max(out.force_normal, 0.0);
     const double gamma_t = 2.0 * p.zeta * std::sqrt(p.k_t * c.m_eff);
     millsim::sdk::coulomb_spring_dashpot(p.k_t, gamma_t, f_max, c, history[0], out);
     millsim::sdk::rolling_resistance(p.mu_r, c, out);
+  }
+
+  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c, double* history,
+                       millsim::sdk::ContactOutput3d& out) noexcept {
+    normal_force(p, c, out);
+    const double f_max = p.mu * std::max(out.force_normal, 0.0);
+    const double gamma_t = 2.0 * p.zeta * std::sqrt(p.k_t * c.m_eff);
+    millsim::sdk::Vec3 xi = millsim::sdk::Vec3::load(history);
+    millsim::sdk::coulomb_spring_dashpot_3d(p.k_t, gamma_t, f_max, c, xi, out);
+    xi.store(history);
+    millsim::sdk::rolling_resistance_3d(p.mu_r, c, out);
   }
 
   static void time_scales(const Prepared& p, double m_eff, double m_eff_tangential, double, double,

@@ -15,6 +15,10 @@
 // - The normal force is clamped at zero and there is no normal dashpot: all normal
 //   dissipation is the hysteresis, booked as normal damping work.
 // - The contact time and the critical step use the stiffer k2.
+//
+// In 3D (force_3d, ABI 1.2) the shear spring xi is a tangent vector that the host turns into
+// the current contact plane, with the Coulomb rule on |k_t xi| (millsim/sdk_contact.hpp);
+// the normal force and its history are those of 2D.
 #include "walton_braun_normal.hpp"
 
 #include <millsim/sdk.hpp>
@@ -29,7 +33,7 @@ namespace {
 
 struct WaltonBraun {
   static constexpr const char* name = "walton_braun";
-  static constexpr const char* version = "1.0.0";
+  static constexpr const char* version = "1.1.0";
   static constexpr const char* summary =
       "hysteretic normal springs (loading k1, unloading k1/e^2), Coulomb-capped shear spring";
   static constexpr const char* reference =
@@ -52,6 +56,13 @@ struct WaltonBraun {
       {"permanent_overlap", "m", +1},
   };
 
+  // xi changes sign when i and j swap (the 2D scalar is its component along t = z x n, and t
+  // changes sign too); delta_0 does not.
+  static constexpr millsim_history_spec_3d history_3d[] = {
+      {"shear_displacement", "m", -1, MILLSIM_HISTORY_TANGENT_VECTOR},
+      {"permanent_overlap", "m", +1, MILLSIM_HISTORY_SCALAR},
+  };
+
   struct Prepared {
     double k1;  // [N/m]
     double k2;  // [N/m]
@@ -71,6 +82,14 @@ struct WaltonBraun {
                     millsim::sdk::ContactOutput& out) noexcept {
     millsim::walton_braun::normal_force(p.k1, p.k2, c.overlap, history[1], out);
     millsim::sdk::coulomb_spring_dashpot(p.k_t, 0.0, p.mu * out.force_normal, c, history[0], out);
+  }
+
+  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c, double* history,
+                       millsim::sdk::ContactOutput3d& out) noexcept {
+    millsim::walton_braun::normal_force(p.k1, p.k2, c.overlap, history[3], out);
+    millsim::sdk::Vec3 xi = millsim::sdk::Vec3::load(history);
+    millsim::sdk::coulomb_spring_dashpot_3d(p.k_t, 0.0, p.mu * out.force_normal, c, xi, out);
+    xi.store(history);
   }
 
   static void time_scales(const Prepared& p, double m_eff, double m_eff_tangential, double, double,

@@ -22,9 +22,10 @@
 
 namespace millsim::walton_braun {
 
-// Writes F_n and its work into `out`; `permanent_overlap` is delta_0 [m], updated.
-inline void normal_force(double k1, double k2, double overlap, double& permanent_overlap,
-                         millsim::sdk::ContactOutput& out) {
+// Writes F_n and its work into `out` (a millsim::sdk::ContactOutput or ContactOutput3d);
+// `permanent_overlap` is delta_0 [m], updated.
+template <class Output>
+void normal_force(double k1, double k2, double overlap, double& permanent_overlap, Output& out) {
   const double plastic = 1.0 - k1 / k2; // fraction of the loading overlap that stays
   const double delta_0 = std::max(permanent_overlap, plastic * overlap);
   if (delta_0 > permanent_overlap) {

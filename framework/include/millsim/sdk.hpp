@@ -14,6 +14,17 @@
 //                           double& contact_time, double& critical_time_step);
 // followed by MILLSIM_CONTACT_LAW(TheStruct) at namespace scope.
 //
+// For 3D scenes (ABI 1.2) the same struct may add
+//   static constexpr millsim_history_spec_3d history_3d[];  // 3D memory (history_3d_count = 0
+//                                                          // when empty); a row is as wide
+//                                                          // as its entries: 1 double for
+//                                                          // SCALAR, 3 for TANGENT_VECTOR
+//   static void force_3d(const Prepared&, const millsim::sdk::ContactInput3d&,
+//                        double* history, millsim::sdk::ContactOutput3d&) noexcept;
+// and the manifest then offers contact_law_3d (params, prepare() and time_scales() shared);
+// without force_3d it is null and a 3D scene refuses the law. The host has turned every
+// TANGENT_VECTOR slot into the current contact plane before force_3d sees it.
+//
 // A liner geometry is a struct with name, version, summary, reference, params[] and
 //   static std::string build(const double* values, double shell_radius,
 //                            std::vector<millsim_primitive>& outline);
@@ -21,6 +32,7 @@
 #pragma once
 
 #include <millsim/plugin_api.h>
+#include <millsim/sdk_vec3.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -67,6 +79,29 @@ struct ContactOutput {
   double work_friction_slip = 0.0;      // [J]
 };
 
+// One 3D contact as a law sees it (see millsim_contact_batch_3d in plugin_api.h). A contact
+// whose vectors all lie along t = z x n, with the spin along z, is the 2D ContactInput with
+// tangential_velocity = v_t t and relative_spin = (0, 0, omega).
+struct ContactInput3d {
+  double overlap;           // delta_n [m]
+  double overlap_rate;      // d(delta_n)/dt [m/s]
+  Vec3 normal;              // n, unit, from j to i [1]
+  Vec3 tangential_velocity; // velocity of i's contact point relative to j's, in the plane [m/s]
+  Vec3 relative_spin;       // omega_i - omega_j [rad/s]
+  double r_eff;             // [m]
+  double m_eff;             // [kg]
+  double dt;                // [s]
+};
+
+struct ContactOutput3d {
+  double force_normal = 0.0;            // F_n on i along n [N]
+  Vec3 force_tangential;                // F_t on i, in the contact plane [N]
+  Vec3 torque_rolling;                  // extra torque on i; j gets the opposite [N m]
+  double work_normal_damping = 0.0;     // [J]
+  double work_tangential_damping = 0.0; // [J]
+  double work_friction_slip = 0.0;      // [J]
+};
+
 inline void write_error(const std::string& message, char* error, size_t error_size) {
   if (error == nullptr || error_size == 0) return;
   const size_t n = std::min(message.size(), error_size - 1);
@@ -98,6 +133,46 @@ template <class Law> constexpr const millsim_history_spec* history_specs() {
   } else {
     return Law::history;
   }
+}
+
+template <class Law> constexpr bool has_force_3d() {
+  return requires { &Law::force_3d; };
+}
+
+template <class Law> constexpr size_t history_3d_count() {
+  if constexpr (requires { Law::history_3d_count; }) {
+    return Law::history_3d_count;
+  } else if constexpr (requires { Law::history_3d; }) {
+    return std::size(Law::history_3d);
+  } else {
+    return 0;
+  }
+}
+
+template <class Law> constexpr const millsim_history_spec_3d* history_3d_specs() {
+  if constexpr (history_3d_count<Law>() == 0) {
+    return nullptr;
+  } else {
+    return Law::history_3d;
+  }
+}
+
+// Doubles in one row of 3D history: 1 per SCALAR entry, 3 per TANGENT_VECTOR entry.
+template <class Law> constexpr size_t history_width_3d() {
+  size_t width = 0;
+  if constexpr (history_3d_count<Law>() > 0) {
+    for (const millsim_history_spec_3d& h : Law::history_3d)
+      width += h.kind == MILLSIM_HISTORY_TANGENT_VECTOR ? 3 : 1;
+  }
+  return width;
+}
+
+template <class Law> constexpr bool history_3d_kinds_valid() {
+  if constexpr (history_3d_count<Law>() > 0) {
+    for (const millsim_history_spec_3d& h : Law::history_3d)
+      if (h.kind != MILLSIM_HISTORY_SCALAR && h.kind != MILLSIM_HISTORY_TANGENT_VECTOR) return false;
+  }
+  return true;
 }
 
 template <class Law> struct ContactLawAdapter {
@@ -197,6 +272,89 @@ template <class Law> struct ContactLawAdapter {
                                                &time_scales};
 };
 
+// The 3D batch loop of a law with force_3d, shaped like ContactLawAdapter's.
+template <class Law> struct ContactLaw3dAdapter {
+  using Prepared = typename Law::Prepared;
+  static_assert(history_3d_kinds_valid<Law>(),
+                "every history_3d entry must be MILLSIM_HISTORY_SCALAR or "
+                "MILLSIM_HISTORY_TANGENT_VECTOR");
+  static constexpr size_t width = history_width_3d<Law>();
+
+  static void evaluate(const double* prepared, millsim_contact_batch_3d* b) {
+    Prepared p;
+    std::memcpy(&p, prepared, sizeof(Prepared));
+    if (b->history_stride == width) { // rows back to back, as the host sends
+      evaluate_packed(p, b->count, b->dt, b->overlap, b->overlap_rate, b->normal,
+                      b->tangential_velocity, b->relative_spin, b->r_eff, b->m_eff, b->history,
+                      b->force_normal, b->force_tangential, b->torque_rolling,
+                      b->work_normal_damping, b->work_tangential_damping, b->work_friction_slip);
+      return;
+    }
+    for (size_t c = 0; c < b->count; ++c)
+      evaluate_one(p, c, b->dt, b->overlap, b->overlap_rate, b->normal, b->tangential_velocity,
+                   b->relative_spin, b->r_eff, b->m_eff, b->history + c * b->history_stride,
+                   b->force_normal, b->force_tangential, b->torque_rolling,
+                   b->work_normal_damping, b->work_tangential_damping, b->work_friction_slip);
+  }
+
+  // Contact c of the batch, whose history row is `history`.
+  static void evaluate_one(const Prepared& p, size_t c, double dt, const double* overlap,
+                           const double* overlap_rate, const double* normal,
+                           const double* tangential_velocity, const double* relative_spin,
+                           const double* r_eff, const double* m_eff, double* history,
+                           double* force_normal, double* force_tangential,
+                           double* torque_rolling, double* work_normal_damping,
+                           double* work_tangential_damping, double* work_friction_slip) {
+    const ContactInput3d in{overlap[c],
+                            overlap_rate[c],
+                            Vec3::load(normal + 3 * c),
+                            Vec3::load(tangential_velocity + 3 * c),
+                            Vec3::load(relative_spin + 3 * c),
+                            r_eff[c],
+                            m_eff[c],
+                            dt};
+    ContactOutput3d out;
+    Law::force_3d(p, in, history, out);
+    force_normal[c] = out.force_normal;
+    out.force_tangential.store(force_tangential + 3 * c);
+    out.torque_rolling.store(torque_rolling + 3 * c);
+    work_normal_damping[c] = out.work_normal_damping;
+    work_tangential_damping[c] = out.work_tangential_damping;
+    work_friction_slip[c] = out.work_friction_slip;
+  }
+
+  // As ContactLawAdapter::evaluate_packed: restrict arrays, rows at the declared width.
+  MILLSIM_SDK_VECTOR_CLONES static void
+  evaluate_packed(const Prepared& p, size_t count, double dt, const double* __restrict overlap,
+                  const double* __restrict overlap_rate, const double* __restrict normal,
+                  const double* __restrict tangential_velocity,
+                  const double* __restrict relative_spin, const double* __restrict r_eff,
+                  const double* __restrict m_eff, double* __restrict history,
+                  double* __restrict force_normal, double* __restrict force_tangential,
+                  double* __restrict torque_rolling, double* __restrict work_normal_damping,
+                  double* __restrict work_tangential_damping,
+                  double* __restrict work_friction_slip) {
+    for (size_t c = 0; c < count; ++c)
+      evaluate_one(p, c, dt, overlap, overlap_rate, normal, tangential_velocity, relative_spin,
+                   r_eff, m_eff, history + c * width, force_normal, force_tangential,
+                   torque_rolling, work_normal_damping, work_tangential_damping,
+                   work_friction_slip);
+  }
+
+  static constexpr millsim_contact_law_3d_api api{history_3d_count<Law>(), history_3d_specs<Law>(),
+                                                  &evaluate};
+};
+
+// The manifest's contact_law_3d: the adapter's api when the law has force_3d, else null.
+template <class Law> constexpr const millsim_contact_law_3d_api* contact_law_3d_api() {
+  if constexpr (has_force_3d<Law>()) {
+    return &ContactLaw3dAdapter<Law>::api;
+  } else {
+    static_assert(history_3d_count<Law>() == 0, "a law with history_3d needs force_3d");
+    return nullptr;
+  }
+}
+
 template <class Geometry> struct GeometryAdapter {
   static int64_t build(const double* values, double shell_radius, millsim_primitive* out,
                        size_t capacity, char* error, size_t error_size) {
@@ -219,8 +377,9 @@ template <class Geometry> struct GeometryAdapter {
 };
 
 template <class Plugin>
-constexpr millsim_plugin_manifest make_manifest(int32_t kind, const millsim_contact_law_api* law,
-                                                const millsim_geometry_api* geometry) {
+constexpr millsim_plugin_manifest
+make_manifest(int32_t kind, const millsim_contact_law_api* law, const millsim_geometry_api* geometry,
+              const millsim_contact_law_3d_api* law_3d = nullptr) {
   return millsim_plugin_manifest{MILLSIM_ABI_MAJOR,
                                  MILLSIM_ABI_MINOR,
                                  sizeof(millsim_plugin_manifest),
@@ -241,7 +400,7 @@ constexpr millsim_plugin_manifest make_manifest(int32_t kind, const millsim_cont
                                  sizeof(millsim_history_spec_3d),
                                  sizeof(millsim_contact_batch_3d),
                                  sizeof(millsim_contact_law_3d_api),
-                                 nullptr};
+                                 law_3d};
 }
 
 } // namespace millsim::sdk
@@ -256,7 +415,8 @@ constexpr millsim_plugin_manifest make_manifest(int32_t kind, const millsim_cont
 #define MILLSIM_CONTACT_LAW(LAW)                                                                   \
   extern "C" MILLSIM_EXPORT const millsim_plugin_manifest* millsim_get_manifest(void) {            \
     static millsim_plugin_manifest manifest = ::millsim::sdk::make_manifest<LAW>(                  \
-        MILLSIM_KIND_CONTACT_LAW, &::millsim::sdk::ContactLawAdapter<LAW>::api, nullptr);          \
+        MILLSIM_KIND_CONTACT_LAW, &::millsim::sdk::ContactLawAdapter<LAW>::api, nullptr,           \
+        ::millsim::sdk::contact_law_3d_api<LAW>());                                                \
     manifest.toolchain = ::millsim::sdk::toolchain();                                              \
     return &manifest;                                                                              \
   }

@@ -52,6 +52,17 @@ int plugins_command() {
         fmt::print("    history: {} [{}], {} under i <-> j\n", spec.name, spec.unit,
                    spec.parity > 0 ? "even" : "odd");
       }
+      if (const millsim_contact_law_3d_api* law_3d = plugin->contact_law_3d()) {
+        fmt::print("    3D contacts: yes\n");
+        for (size_t h = 0; h < law_3d->n_history; ++h) {
+          const auto& spec = law_3d->history[h];
+          fmt::print("    history 3D: {} [{}], {}, {} under i <-> j\n", spec.name, spec.unit,
+                     spec.kind == MILLSIM_HISTORY_TANGENT_VECTOR ? "tangent vector" : "scalar",
+                     spec.parity > 0 ? "even" : "odd");
+        }
+      } else {
+        fmt::print("    3D contacts: no (2D scenes only)\n");
+      }
     }
   }
   for (const auto& problem : problems)

@@ -43,6 +43,28 @@ std::string default_problem(const millsim_param_spec& p) {
   return why.str();
 }
 
+// What is wrong with a 1.2 contact law's 3D api, or "" (none is fine: the law is 2D only).
+std::string law_3d_problem(const millsim_plugin_manifest& m) {
+  if (m.abi_minor < 2 || m.contact_law_3d == nullptr) return {};
+  const millsim_contact_law_3d_api& api = *m.contact_law_3d;
+  if (api.evaluate == nullptr)
+    return "the manifest's contact_law_3d has no evaluate(); give the law force_3d and use "
+           "MILLSIM_CONTACT_LAW from millsim/sdk.hpp";
+  if (api.n_history > 0 && api.history == nullptr)
+    return "the manifest's contact_law_3d declares " + std::to_string(api.n_history) +
+           " history entries but no specs";
+  for (size_t h = 0; h < api.n_history; ++h) {
+    const int32_t kind = api.history[h].kind;
+    if (kind != MILLSIM_HISTORY_SCALAR && kind != MILLSIM_HISTORY_TANGENT_VECTOR) {
+      return "3D history entry '" +
+             std::string(api.history[h].name ? api.history[h].name : "") + "' has kind " +
+             std::to_string(kind) +
+             ", which is neither MILLSIM_HISTORY_SCALAR nor MILLSIM_HISTORY_TANGENT_VECTOR";
+    }
+  }
+  return {};
+}
+
 } // namespace
 
 std::string_view kind_name(int32_t kind) {
@@ -65,6 +87,11 @@ std::span<const millsim_param_spec> Plugin::params() const {
   if (kind() == MILLSIM_KIND_CONTACT_LAW)
     return {manifest_->contact_law->params, manifest_->contact_law->n_params};
   return {manifest_->geometry->params, manifest_->geometry->n_params};
+}
+
+const millsim_contact_law_3d_api* Plugin::contact_law_3d() const {
+  if (kind() != MILLSIM_KIND_CONTACT_LAW || manifest_->abi_minor < 2) return nullptr;
+  return manifest_->contact_law_3d;
 }
 
 size_t manifest_size_of_minor(uint32_t abi_minor) {
@@ -148,6 +175,8 @@ std::string manifest_problem(const millsim_plugin_manifest* m, const fs::path& p
            ": the manifest declares no complete contact law or geometry (kind or function "
            "pointers missing); use MILLSIM_CONTACT_LAW or MILLSIM_GEOMETRY from millsim/sdk.hpp";
   }
+  if (std::string problem = law_3d_problem(*m); law && !problem.empty())
+    return path.string() + ": " + problem;
   const millsim_param_spec* params = law ? m->contact_law->params : m->geometry->params;
   const size_t n_params = law ? m->contact_law->n_params : m->geometry->n_params;
   for (size_t i = 0; i < n_params; ++i) {

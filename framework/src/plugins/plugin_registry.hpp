@@ -43,6 +43,9 @@ public:
   std::string_view name() const { return manifest_->name; }
   int32_t kind() const { return manifest_->kind; }
   std::span<const millsim_param_spec> params() const;
+  // The 3D api of a contact law, or null: a plugin built for ABI 1.0 or 1.1 (whose manifest
+  // ends before that member) or one that offers no 3D contacts.
+  const millsim_contact_law_3d_api* contact_law_3d() const;
 
 private:
   std::shared_ptr<boost::dll::shared_library> library_;
