@@ -74,7 +74,7 @@ millsim_room(calibrate
           src/calibrate/runge_kutta_impact.cpp src/calibrate/reference_impact.cpp
           src/calibrate/explicit_impact.cpp src/calibrate/restitution_calibration.cpp
           src/calibrate/scene_restitution.cpp src/calibrate/stiffness_calibration.cpp
-          src/calibrate/contact_convergence.cpp
+          src/calibrate/contact_convergence.cpp src/calibrate/single_contact_3d.cpp
           $<$<BOOL:${MILLSIM_WITH_SUNDIALS}>:src/calibrate/cvode_impact.cpp>
   ROOMS scene core plugins
   PUBLIC tomlplusplus::tomlplusplus

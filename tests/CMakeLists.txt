@@ -34,6 +34,7 @@ add_executable(millsim_tests
   test_convergence.cpp
   test_extreme_cases.cpp
   test_single_contact.cpp
+  test_single_contact_3d.cpp
   test_contact_calibration.cpp
   test_history_reference.cpp
   test_study_plots.cpp
