@@ -86,7 +86,8 @@ endif()
 
 # Conformance suites of contact law and geometry plugins (`millsim plugin test`, the tests).
 millsim_room(conformance
-  SOURCES src/conformance/law_conformance.cpp src/conformance/geometry_conformance.cpp
+  SOURCES src/conformance/law_conformance.cpp src/conformance/law_conformance_3d.cpp
+          src/conformance/geometry_conformance.cpp
   ROOMS calibrate core plugins
   PRIVATE fmt::fmt)
 

@@ -102,7 +102,8 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"nan_forces/nan_forces.so", "finite outputs at extreme overlaps"},
         BrokenCase{"history_overrun/history_overrun.so", "history stays within its declared width"},
         BrokenCase{"energy_creating/energy_creating.so", "no energy gain in oblique impacts with spin"},
-        BrokenCase{"energy_creating/energy_creating.so", "restitution against the reference"}),
+        BrokenCase{"energy_creating/energy_creating.so", "restitution against the reference"},
+        BrokenCase{"wrong_3d_parity/wrong_3d_parity.so", "3D: swap symmetry and history parity"}),
     [](const auto& p) {
       return fs::path(p.param.file).stem().string() + "_" + std::to_string(p.index);
     });

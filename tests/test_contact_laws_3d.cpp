@@ -336,5 +336,14 @@ TEST(ContactLaws3d, PluginsCommandSaysWhichLawsHave3dContacts) {
       << r.output;
 }
 
+TEST(ContactLaws3d, PluginTestSaysTwoDOnlyForALawWithout3dContacts) {
+  const CliResult r = run_millsim(std::string("plugin test ") + MILLSIM_LAW_TEST_PLUGIN_DIR +
+                                  "/walton_braun_stiffnesses.so");
+  EXPECT_NE(r.output.find("SKIP  3D contacts: 2D only: the law has no force_3d (ABI 1.2)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("PASS  3D:"), std::string::npos) << r.output;
+}
+
 } // namespace
 } // namespace millsim::test

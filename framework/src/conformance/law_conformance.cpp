@@ -3,6 +3,7 @@
 #include "calibrate/explicit_impact.hpp"
 #include "calibrate/reference_impact.hpp"
 #include "calibrate/restitution_calibration.hpp"
+#include "conformance/law_conformance_3d.hpp"
 #include "core/contact_batch_buffer.hpp"
 #include "core/engine.hpp"
 #include "plugins/contact_model.hpp"
@@ -512,6 +513,8 @@ std::vector<CheckResult> law_conformance(const PluginHandle& law) {
   out.push_back(guarded("rotation invariance", [&] { return rotation_check(law); }));
   out.push_back(guarded("no energy gain in oblique impacts with spin", [&] { return energy_check(law); }));
   out.push_back(guarded("finite outputs at extreme overlaps", [&] { return finite_check(law); }));
+  const std::vector<CheckResult> in_3d = law_conformance_3d(law);
+  out.insert(out.end(), in_3d.begin(), in_3d.end());
   return out;
 }
 

@@ -19,7 +19,8 @@
 //   oblique pair impacts and oblique wall impacts with spin;
 // - finite outputs, all of them written, at overlaps from 1e-15 m to a whole radius with
 //   large rates, sliding and spin;
-// - history width: canary values around every history row of a batch stay untouched.
+// - history width: canary values around every history row of a batch stay untouched;
+// - then the 3D checks of conformance/law_conformance_3d.hpp ("2D only" for a law without).
 #pragma once
 
 #include "conformance/check_result.hpp"
