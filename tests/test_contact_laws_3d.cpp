@@ -345,5 +345,24 @@ TEST(ContactLaws3d, PluginTestSaysTwoDOnlyForALawWithout3dContacts) {
   EXPECT_EQ(r.output.find("PASS  3D:"), std::string::npos) << r.output;
 }
 
+TEST(ContactLaws3d, CalibrateContactRunsAnObliqueImpact) {
+  const std::filesystem::path out = fresh_test_dir("calibrate_oblique_3d");
+  const CliResult r = run_millsim("calibrate contact " + small_mill_scene +
+                                  " --pair ball-liner --impact-angle 45 --impact-spin 20 -o " +
+                                  out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("oblique 3D impact at 45 deg, spin 20 rad/s"), std::string::npos)
+      << r.output;
+  const std::string json = read_text(out / "contact.json");
+  // A wall impact with friction: the normal restitution is the law's, the contact point's
+  // tangential velocity is reduced, and the law books the energy lost.
+  EXPECT_NEAR(json_number(json, "normal_restitution"), json_number(json, "restitution_target"),
+              2e-3);
+  EXPECT_LT(json_number(json, "tangential_restitution"), 1.0);
+  const double lost = json_number(json, "kinetic_energy_lost_j");
+  EXPECT_NEAR(json_number(json, "work_booked_j"), lost, 2e-3 * lost);
+  std::filesystem::remove_all(out);
+}
+
 } // namespace
 } // namespace millsim::test

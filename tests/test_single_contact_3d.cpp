@@ -215,6 +215,34 @@ TEST(SingleContact3d, BallRollingRoundAFixedSphereKeepsItsSpringInThePlane) {
   EXPECT_GT(contact.work().friction_slip, 0.0); // it slid at first
 }
 
+TEST(SingleContact3d, ObliqueWallImpactMatchesTheImpulseLawOfGrossSliding) {
+  // A ball sliding throughout the contact takes a tangential impulse mu times the normal one,
+  // so the contact point's tangential velocity drops by mu (1 + e) u_n (1 + m r^2 / I) with
+  // m r^2 / I = 2.5 (Walton 1993; Foerster et al., Phys. Fluids 6 (1994) 1108). The normal
+  // force is clamped, so that friction acts on the whole normal impulse (an unclamped force
+  // pulls at the end, where the cap is zero). The spring needs a moment to reach the cap, in
+  // which the ball takes less impulse than the law of sliding: the result may only lie above
+  // it, by little.
+  const double e = 0.5, mu = 0.1;
+  const auto law = linear_law(4.0e5, 3.0e5, e, mu, 0.0, 1.0);
+  const Body3d b = steel_ball();
+  const ImpactCase impact{ImpactPair::ball_liner, b.mass, b.radius, 1.0};
+  const double dt = law->time_scales(b.mass, b.mass, b.radius, 1.0).contact_time / 1000.0;
+  const double angle = 60.0 * std::numbers::pi / 180.0;
+  const ObliqueImpact3d o = oblique_impact_3d(law, impact, angle, 0.0, dt);
+  const double u_n = std::cos(angle), u_t = std::sin(angle);
+  const double expected = 1.0 - mu * (1.0 + o.normal_restitution) * u_n * 3.5 / u_t;
+  EXPECT_GE(o.tangential_restitution, expected);
+  EXPECT_LT(o.tangential_restitution, 1.01 * expected);
+  EXPECT_NEAR(o.work_booked, o.kinetic_lost, 2e-3 * o.kinetic_lost);
+
+  // Frictionless: the tangential velocity is untouched.
+  const ObliqueImpact3d smooth =
+      oblique_impact_3d(linear_law(4.0e5, 3.0e5, e, 0.0), impact, angle, 30.0, dt);
+  EXPECT_NEAR(smooth.tangential_restitution, 1.0, 1e-12);
+  EXPECT_NEAR(smooth.normal_restitution, e, 1e-3); // unclamped: e in closed form
+}
+
 TEST(SingleContact3d, RefusesALawWithout3dContactsAndBadBodies) {
   const PluginHandle linear = linear_law_plugin();
   millsim_plugin_manifest old = linear->manifest();

@@ -2,6 +2,7 @@
 
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -149,6 +150,81 @@ double SingleContact3d::potential_energy() const {
   if (partner_free()) e -= partner_.mass * gravity_.dot(partner_.x);
   if (central_pull_ != 0.0) e += ball_.mass * central_pull_ * (ball_.x - partner_.x).norm();
   return e;
+}
+
+ObliqueImpact3d oblique_impact_3d(std::shared_ptr<const ContactModel> law,
+                                  const ImpactCase& impact, double angle, double spin,
+                                  double time_step) {
+  // The plane of incidence is x-z, the normal +z (from the target to the ball).
+  const Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d along = Eigen::Vector3d::UnitX();
+  SingleContact3dSetup s;
+  s.time_step = time_step;
+  s.ball.radius = impact.ball_radius;
+  s.ball.mass = impact.ball_mass;
+  s.ball.inertia = 0.4 * impact.ball_mass * impact.ball_radius * impact.ball_radius;
+  s.ball.v = impact.speed * (std::sin(angle) * along - std::cos(angle) * n);
+  // omega x (-r n) along +x for omega along -y.
+  s.ball.omega = -spin * Eigen::Vector3d::UnitY();
+  const double gap = 2.0 * impact.speed * time_step; // first touch within a few steps
+  if (impact.pair == ImpactPair::ball_ball) {
+    s.partner = s.ball;
+    s.partner.v.setZero();
+    s.partner.omega.setZero();
+    s.partner_kind = Partner3d::sphere;
+    s.ball.x = (2.0 * impact.ball_radius + gap) * n;
+  } else {
+    s.partner_kind = Partner3d::wall;
+    s.wall_normal = n;
+    s.ball.x = (impact.ball_radius + gap) * n;
+  }
+  // Between two balls the line of centres turns while they slide past each other: the normal
+  // before and after is that line at the time.
+  const auto normal_of = [&](const SingleContact3d& c) {
+    return impact.pair == ImpactPair::ball_ball
+               ? Eigen::Vector3d((c.ball().x - c.partner().x).normalized())
+               : n;
+  };
+  const auto contact_velocity = [&](const SingleContact3d& c) {
+    const Body3d& a = c.ball();
+    const Body3d& b = c.partner();
+    const Eigen::Vector3d m = normal_of(c);
+    Eigen::Vector3d u = a.v + a.omega.cross(-a.radius * m);
+    if (impact.pair == ImpactPair::ball_ball) u -= b.v + b.omega.cross(b.radius * m);
+    return u;
+  };
+  SingleContact3d contact(std::move(law), s);
+  const Eigen::Vector3d u0 = contact_velocity(contact);
+  const Eigen::Vector3d n0 = normal_of(contact);
+  const double kinetic_0 = contact.kinetic_energy();
+  ObliqueImpact3d out{};
+  bool touched = false;
+  constexpr long max_steps = 20000000; // a contact still alive after these did not end
+  for (long k = 0; k < max_steps && !(touched && !contact.in_contact()); ++k) {
+    contact.step();
+    if (contact.in_contact()) {
+      touched = true;
+      ++out.steps;
+    }
+  }
+  if (!touched || contact.in_contact())
+    throw std::runtime_error("the oblique 3D impact did not end; time step too large?");
+  const Eigen::Vector3d u1 = contact_velocity(contact);
+  const Eigen::Vector3d n1 = normal_of(contact);
+  out.normal_restitution = -u1.dot(n1) / u0.dot(n0);
+  // The sliding direction before, carried with the turn of the normal (a rotation about y).
+  const Eigen::Vector3d t0 = u0 - u0.dot(n0) * n0;
+  const Eigen::Vector3d t1 = Eigen::Vector3d::UnitY().cross(n1).normalized() *
+                             Eigen::Vector3d::UnitY().cross(n0).normalized().dot(t0);
+  out.tangential_restitution =
+      t0.norm() > 0.0 ? (u1 - u1.dot(n1) * n1).dot(t1) / t0.squaredNorm() : 0.0;
+  Eigen::Vector3d centre = contact.ball().v;
+  if (impact.pair == ImpactPair::ball_ball) centre -= contact.partner().v;
+  out.rebound_angle = std::atan2((centre - centre.dot(n1) * n1).norm(), centre.dot(n1));
+  out.kinetic_lost = kinetic_0 - contact.kinetic_energy();
+  out.work_booked = contact.work().total();
+  out.contact_time = static_cast<double>(out.steps) * time_step;
+  return out;
 }
 
 } // namespace millsim

@@ -16,6 +16,7 @@
 // vectors into the current contact plane before every evaluate.
 #pragma once
 
+#include "calibrate/single_contact.hpp"
 #include "plugins/contact_model.hpp"
 
 #include <Eigen/Core>
@@ -119,5 +120,24 @@ private:
   double time_ = 0.0;
   long steps_ = 0;
 };
+
+// An oblique impact of the ImpactCase's ball (a solid sphere, I = 0.4 m r^2) at `angle` [rad]
+// from the normal, spinning at `spin` [rad/s] about the axis normal to the plane of incidence
+// (positive: the spin alone would drive the contact point along the sliding direction), on an
+// equal ball at rest (ball_ball) or on a wall (ball_liner), integrated by SingleContact3d at
+// `time_step`. The contact point's relative velocity before (u) and after (u'):
+struct ObliqueImpact3d {
+  double normal_restitution;     // -u'_n / u_n [1]
+  double tangential_restitution; // u'_t / u_t along the incoming sliding direction [1]
+  double rebound_angle;          // of the relative centre velocity after, from the normal [rad]
+  double kinetic_lost;           // [J]
+  double work_booked;            // by the law over the contact [J]
+  double contact_time;           // steps in contact x time_step [s]
+  long steps;
+};
+
+ObliqueImpact3d oblique_impact_3d(std::shared_ptr<const ContactModel> law,
+                                  const ImpactCase& impact, double angle, double spin,
+                                  double time_step);
 
 } // namespace millsim

@@ -3,6 +3,7 @@
 #include "calibrate/explicit_impact.hpp"
 #include "calibrate/reference_impact.hpp"
 #include "calibrate/scene_restitution.hpp"
+#include "calibrate/single_contact_3d.hpp"
 #include "calibrate/stiffness_calibration.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/number_checks.hpp"
@@ -17,6 +18,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <numbers>
 #include <sstream>
 
 namespace millsim::cli {
@@ -77,6 +79,14 @@ CLI::App* add_calibrate_contact(CLI::App& calibrate, CalibrateContactOptions& o)
   cmd->add_option("--parameter", o.parameter,
                   "law parameter to calibrate, e.g. contact.normal_stiffness (default: "
                   "normal_stiffness or youngs_modulus)");
+  cmd->add_option("--impact-angle", o.impact_angle,
+                  "also run an oblique 3D impact at this angle from the normal [deg] (the law "
+                  "needs 3D contacts), at the same speed")
+      ->check(CLI::Range(0.0, 89.9));
+  cmd->add_option("--impact-spin", o.impact_spin,
+                  "spin of the ball in the oblique impact [rad/s], about the axis normal to the "
+                  "plane of incidence; positive drives the contact point along the sliding")
+      ->check(CLI::Range(-1e6, 1e6));
   cmd->add_option("-o,--output", o.output, "directory for contact.json and calibrated.toml")
       ->capture_default_str();
   return cmd;
@@ -200,6 +210,26 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
     fmt::print("explicit integrator not run: {}\n", explicit_problem);
   }
 
+  std::optional<ObliqueImpact3d> oblique;
+  if (o.impact_angle) {
+    try {
+      require_contact_law_3d(*law);
+    } catch (const PluginError& e) {
+      fmt::print(stderr, "millsim: --impact-angle: {}\n", e.what());
+      return exit_bad_input;
+    }
+    // Accuracy, not the scene's step: 1000 steps over the head-on contact.
+    const double step = own.contact_time / 1000.0;
+    oblique = oblique_impact_3d(model, impact, *o.impact_angle * std::numbers::pi / 180.0,
+                                o.impact_spin, step);
+    fmt::print("oblique 3D impact at {:.4g} deg, spin {:.4g} rad/s (dt {:.4g} s): normal "
+               "restitution {:.6g}, tangential restitution {:.6g}, rebound at {:.4g} deg, "
+               "contact {:.6g} s, kinetic energy lost {:.6g} J, work booked {:.6g} J\n",
+               *o.impact_angle, o.impact_spin, step, oblique->normal_restitution,
+               oblique->tangential_restitution, oblique->rebound_angle * 180.0 / std::numbers::pi,
+               oblique->contact_time, oblique->kinetic_lost, oblique->work_booked);
+  }
+
   toml::table json{
       {"pair", o.pair},
       {"law", std::string(law->name())},
@@ -241,6 +271,18 @@ int calibrate_contact_command(const CalibrateContactOptions& o) {
   } else {
     json.insert("explicit_not_run", explicit_problem);
   }
+
+  if (oblique)
+    json.insert("oblique_3d",
+                toml::table{{"angle_deg", *o.impact_angle},
+                            {"spin_rad_s", o.impact_spin},
+                            {"time_step_s", own.contact_time / 1000.0},
+                            {"normal_restitution", oblique->normal_restitution},
+                            {"tangential_restitution", oblique->tangential_restitution},
+                            {"rebound_angle_deg", oblique->rebound_angle * 180.0 / std::numbers::pi},
+                            {"contact_time_s", oblique->contact_time},
+                            {"kinetic_energy_lost_j", oblique->kinetic_lost},
+                            {"work_booked_j", oblique->work_booked}});
 
   const OutputLock lock(o.output);
   if (fit) {

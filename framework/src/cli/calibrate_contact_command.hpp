@@ -18,6 +18,8 @@ struct CalibrateContactOptions {
   std::optional<double> target_overlap;      // [m]
   std::optional<double> target_contact_time; // [s]
   std::string parameter; // law parameter the target calibrates; default a stiffness
+  std::optional<double> impact_angle; // [deg]: also an oblique 3D impact at this angle
+  double impact_spin = 0.0;           // [rad/s] of that impact
   std::string output = "millsim-calibrate";
 };
 
