@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 # The linear law is also compiled in, to compare it against the same law loaded as a plugin.
-add_executable(millsim_bench bench_engine.cpp
+add_executable(millsim_bench bench_engine.cpp bench_contact_laws.cpp
                ${PROJECT_SOURCE_DIR}/plugins/linear_spring_dashpot/linear_spring_dashpot.cpp)
 target_link_libraries(millsim_bench PRIVATE millsim_setup millsim_scene millsim_observe millsim_core
                       benchmark::benchmark fmt::fmt

@@ -59,6 +59,14 @@ inline constexpr double unbounded = std::numeric_limits<double>::infinity();
 #define MILLSIM_SDK_VECTOR_CLONES
 #endif
 
+// The 3D batch loop with the law's force_3d and its helpers inlined into it, so that the
+// loop keeps its restrict arrays and can be vectorised (GCC left them out of line).
+#if defined(__GNUC__)
+#define MILLSIM_SDK_FLATTEN __attribute__((flatten))
+#else
+#define MILLSIM_SDK_FLATTEN
+#endif
+
 // One contact as a law sees it (see plugin_api.h for the conventions).
 struct ContactInput {
   double overlap;             // delta_n [m]
@@ -298,13 +306,13 @@ template <class Law> struct ContactLaw3dAdapter {
   }
 
   // Contact c of the batch, whose history row is `history`.
-  static void evaluate_one(const Prepared& p, size_t c, double dt, const double* overlap,
-                           const double* overlap_rate, const double* normal,
-                           const double* tangential_velocity, const double* relative_spin,
-                           const double* r_eff, const double* m_eff, double* history,
-                           double* force_normal, double* force_tangential,
-                           double* torque_rolling, double* work_normal_damping,
-                           double* work_tangential_damping, double* work_friction_slip) {
+  static void
+  evaluate_one(const Prepared& p, size_t c, double dt, const double* overlap,
+               const double* overlap_rate, const double* normal, const double* tangential_velocity,
+               const double* relative_spin, const double* r_eff, const double* m_eff,
+               double* history, double* force_normal, double* force_tangential,
+               double* torque_rolling, double* work_normal_damping,
+               double* work_tangential_damping, double* work_friction_slip) {
     const ContactInput3d in{overlap[c],
                             overlap_rate[c],
                             Vec3::load(normal + 3 * c),
@@ -324,7 +332,7 @@ template <class Law> struct ContactLaw3dAdapter {
   }
 
   // As ContactLawAdapter::evaluate_packed: restrict arrays, rows at the declared width.
-  MILLSIM_SDK_VECTOR_CLONES static void
+  MILLSIM_SDK_VECTOR_CLONES MILLSIM_SDK_FLATTEN static void
   evaluate_packed(const Prepared& p, size_t count, double dt, const double* __restrict overlap,
                   const double* __restrict overlap_rate, const double* __restrict normal,
                   const double* __restrict tangential_velocity,

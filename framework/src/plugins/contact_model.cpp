@@ -38,27 +38,35 @@ TimeScales ContactModel::time_scales(double m_eff, double m_eff_tangential, doub
   return t;
 }
 
+namespace {
+
+// The tangent vector v (3 doubles) into the plane normal to the unit `normal`, its length kept.
+inline void turn_into_plane(const double* normal, double* v) {
+  const double length_sq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  if (length_sq == 0.0) return;
+  const double along = v[0] * normal[0] + v[1] * normal[1] + v[2] * normal[2];
+  for (int k = 0; k < 3; ++k)
+    v[k] -= along * normal[k];
+  const double turned_sq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  const double scale = turned_sq > 0.0 ? std::sqrt(length_sq / turned_sq) : 0.0;
+  for (int k = 0; k < 3; ++k)
+    v[k] *= scale;
+}
+
+} // namespace
+
 void ContactModel::evaluate_3d(millsim_contact_batch_3d& batch) const {
-  if (!tangent_vector_offsets_.empty()) {
+  for (const size_t offset : tangent_vector_offsets_) {
+    double* history = batch.history + offset;
     for (size_t c = 0; c < batch.count; ++c)
-      turn_history_3d(batch.normal + 3 * c, batch.history + c * batch.history_stride);
+      turn_into_plane(batch.normal + 3 * c, history + c * batch.history_stride);
   }
   api_3d_->evaluate(prepared_.data(), &batch);
 }
 
 void ContactModel::turn_history_3d(const double* normal, double* row) const {
-  for (const size_t offset : tangent_vector_offsets_) {
-    double* v = row + offset;
-    const double length_sq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-    if (length_sq == 0.0) continue;
-    const double along = v[0] * normal[0] + v[1] * normal[1] + v[2] * normal[2];
-    for (int k = 0; k < 3; ++k)
-      v[k] -= along * normal[k];
-    const double turned_sq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-    const double scale = turned_sq > 0.0 ? std::sqrt(length_sq / turned_sq) : 0.0;
-    for (int k = 0; k < 3; ++k)
-      v[k] *= scale;
-  }
+  for (const size_t offset : tangent_vector_offsets_)
+    turn_into_plane(normal, row + offset);
 }
 
 void require_contact_law_3d(const Plugin& law) {
