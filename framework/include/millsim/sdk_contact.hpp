@@ -67,9 +67,9 @@ inline void coulomb_spring_dashpot_3d(double k_t, double gamma_t, double f_max,
   const Vec3 xi_trial = xi_old + c.tangential_velocity * c.dt;
   const double b = norm(xi_trial);
   if (k_t * b > f_max) {
-    xi = (f_max / k_t) * (xi_trial / b);
+    const double a = f_max / k_t; // |xi| after the cut
+    xi = a * (xi_trial / b);
     out.force_tangential = -k_t * xi;
-    const double a = norm(xi);
     const Vec3 cut = xi_old - xi;
     out.work_friction_slip += k_t * (a * (b - a) + 0.5 * dot(cut, cut));
     return;
