@@ -75,7 +75,7 @@ millsim_room(calibrate
           src/calibrate/runge_kutta_impact.cpp src/calibrate/reference_impact.cpp
           src/calibrate/explicit_impact.cpp src/calibrate/restitution_calibration.cpp
           src/calibrate/scene_restitution.cpp src/calibrate/stiffness_calibration.cpp
-          src/calibrate/contact_convergence.cpp
+          src/calibrate/contact_convergence.cpp src/calibrate/single_contact_3d.cpp
           $<$<BOOL:${MILLSIM_WITH_SUNDIALS}>:src/calibrate/cvode_impact.cpp>
   ROOMS scene core plugins
   PUBLIC tomlplusplus::tomlplusplus
@@ -87,7 +87,8 @@ endif()
 
 # Conformance suites of contact law and geometry plugins (`millsim plugin test`, the tests).
 millsim_room(conformance
-  SOURCES src/conformance/law_conformance.cpp src/conformance/geometry_conformance.cpp
+  SOURCES src/conformance/law_conformance.cpp src/conformance/law_conformance_3d.cpp
+          src/conformance/geometry_conformance.cpp
   ROOMS calibrate core plugins
   PRIVATE fmt::fmt)
 

@@ -10,6 +10,7 @@ add_subdirectory(law_plugins)
 add_executable(millsim_tests
   test_linear_law.cpp
   test_contact_laws.cpp
+  test_contact_laws_3d.cpp
   test_hertz_mindlin.cpp
   test_rolling_resistance.cpp
   test_broken_plugins.cpp
@@ -35,6 +36,7 @@ add_executable(millsim_tests
   test_convergence.cpp
   test_extreme_cases.cpp
   test_single_contact.cpp
+  test_single_contact_3d.cpp
   test_contact_calibration.cpp
   test_history_reference.cpp
   test_study_plots.cpp
