@@ -59,6 +59,13 @@ millsim_room(core
   ROOMS plugins stats
   PUBLIC Eigen3::Eigen)
 
+# The 3D engine: spheres in a slab periodic along the axis, in the extruded liner.
+millsim_room(core3d
+  SOURCES src/core3d/periodic_grid.cpp src/core3d/engine_3d.cpp src/core3d/charge_3d.cpp
+          src/core3d/mill_run_3d.cpp
+  ROOMS core plugins
+  PUBLIC Eigen3::Eigen)
+
 # Scene files (TOML) to validated plain structs.
 millsim_room(scene
   SOURCES src/scene/scene_error.cpp src/scene/resource_limits.cpp src/scene/input_file.cpp
@@ -91,7 +98,7 @@ millsim_room(conformance
   PRIVATE fmt::fmt)
 
 # Mill set-up: a scene and the plugins it names to a ready engine.
-millsim_room(setup SOURCES src/setup/mill_setup.cpp ROOMS calibrate scene core plugins
+millsim_room(setup SOURCES src/setup/mill_setup.cpp ROOMS calibrate scene core3d core plugins
              PRIVATE fmt::fmt)
 
 # Empirical power formulas (Bond, torque arm) for a scene.
@@ -122,14 +129,15 @@ millsim_room(observe
 millsim_room(output
   SOURCES src/output/power_figures.cpp src/output/power_csv.cpp src/output/summary.cpp
           src/output/observer_set.cpp src/output/output_lock.cpp
-  ROOMS draw observe setup formulas scene core stats io
+  ROOMS draw observe setup formulas scene core3d core stats io
   PUBLIC tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt)
 
 # The run protocol: a scene to its power figures, checkpoints, convergence runs.
 millsim_room(run
-  SOURCES src/run/simulation.cpp src/run/convergence.cpp src/run/checkpoint.cpp
-  ROOMS output setup scene core
+  SOURCES src/run/simulation.cpp src/run/slab_simulation.cpp src/run/convergence.cpp
+          src/run/checkpoint.cpp
+  ROOMS output setup scene core3d core
   PRIVATE fmt::fmt)
 target_compile_definitions(millsim_run PRIVATE MILLSIM_VERSION="${PROJECT_VERSION}")
 

@@ -41,9 +41,11 @@ add_executable(millsim_tests
   test_joint_fit.cpp
   test_reliability.cpp
   test_scene_property.cpp
+  test_engine_3d.cpp
+  test_slab_run.cpp
 )
 target_link_libraries(millsim_tests PRIVATE millsim_uncertainty millsim_study millsim_run millsim_output millsim_observe
-                      millsim_formulas millsim_setup millsim_conformance millsim_calibrate millsim_scene millsim_core
+                      millsim_formulas millsim_setup millsim_conformance millsim_calibrate millsim_scene millsim_core3d millsim_core
                       millsim_plugins millsim_stats fmt::fmt GTest::gtest_main millsim_warnings)
 target_compile_definitions(millsim_tests PRIVATE
   MILLSIM_TEST_PLUGIN_DIR="${MILLSIM_PLUGIN_OUTPUT_DIR}"

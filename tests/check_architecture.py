@@ -35,7 +35,7 @@ LIBRARIES = {
 IGNORED = {"millsim_warnings", ""}
 # Headers that need the library linked (a system include path may hold them all).
 HEADER_LIBRARY = {"toml++/": "TOML++", "cairo": "Cairo", "CLI/": "CLI11"}
-ENGINE = {"core", "plugins", "stats", "io"}
+ENGINE = {"core", "core3d", "plugins", "stats", "io"}
 
 
 def read_table(doc):

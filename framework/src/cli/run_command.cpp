@@ -67,6 +67,11 @@ int run_command(const RunOptions& options) {
   const render::SnapshotPlan plan{options.snapshot_times, options.snapshot_every,
                                   options.colour_by == "size" ? render::ColourBy::size
                                                               : render::ColourBy::speed};
+  if (!plan.empty() && model.kind == ModelKind::slab_3d) {
+    fmt::print(stderr, "millsim: pictures (--snapshot-at, --snapshot-every) are not drawn for "
+                       "model.kind = \"slab_3d\" yet\n");
+    return exit_bad_input;
+  }
   if (!plan.empty()) {
     snapshots.emplace(dir, plan, render::scene_view(scene, model, plan.colour_by),
                       fmt::format("{:.3f} m mill, {:.0f} % filling, {:.1f} rpm",
@@ -128,6 +133,7 @@ int run_command(const RunOptions& options) {
 
   toml::table summary = summary_table(scene, model, result.power, result.timing);
   summary.insert("complete", result.complete);
+  if (result.settled_bed) summary.insert("settled_bed", settled_bed_table(*result.settled_bed, model, scene));
   if (observers) {
     observers->write_results();
     summary.insert("observers", observers->summary());

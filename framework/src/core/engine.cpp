@@ -424,37 +424,15 @@ void Engine::ball_liner_forces(double elapsed) {
 }
 
 // Carries last step's liner contacts of one ball, previous_walls_[old_begin, old_end), over to
-// its contacts of this step, walls_[first, end): first every contact on the same feature as
-// last step, then the rest from a neighbouring feature the ball slid from. In one pass, a new
-// contact (a lifter face) could take the history of a neighbour that persists (the shell under
-// it). A contact that takes no history keeps the zeros the batch was grown with.
+// its contacts of this step, walls_[first, end) (liner_history.hpp).
 void Engine::carry_wall_histories(size_t first, size_t old_begin, size_t old_end) {
   const size_t width = wall_batch_.history_width;
-  double* history = wall_batch_.history.data();
-  if (old_begin == old_end) return;
-  if (old_end - old_begin == 1 && walls_.size() - first == 1 && // the common case
-      previous_walls_[old_begin].feature == walls_[first].feature) {
-    std::copy_n(previous_wall_history_.data() + old_begin * width, width, history + first * width);
-    return;
-  }
-  claimed_.assign(old_end - old_begin, 0);
-  matched_.assign(walls_.size() - first, 0);
-  for (const bool same_feature : {true, false}) {
-    for (size_t c = first; c < walls_.size(); ++c) {
-      if (matched_[c - first]) continue;
-      for (size_t k = old_begin; k < old_end; ++k) {
-        const int32_t before = previous_walls_[k].feature;
-        const int32_t now = walls_[c].feature;
-        if (claimed_[k - old_begin] ||
-            !(same_feature ? before == now : liner_->adjacent(before, now)))
-          continue;
-        claimed_[k - old_begin] = 1;
-        matched_[c - first] = 1;
-        std::copy_n(previous_wall_history_.data() + k * width, width, history + c * width);
-        break;
-      }
-    }
-  }
+  carry_liner_histories_(
+      *liner_, old_end - old_begin,
+      [&](size_t k) { return previous_walls_[old_begin + k].feature; },
+      previous_wall_history_.data() + old_begin * width, walls_.size() - first,
+      [&](size_t c) { return walls_[first + c].feature; },
+      wall_batch_.history.data() + first * width, width);
 }
 
 void Engine::check_law_output(double output_sum, const ContactModel& law,

@@ -9,6 +9,7 @@
 #include "core/contact_observer.hpp"
 #include "core/energy_ledger.hpp"
 #include "core/liner.hpp"
+#include "core/liner_history.hpp"
 #include "plugins/contact_model.hpp"
 
 #include <array>
@@ -162,7 +163,7 @@ private:
   std::vector<LinerTouch> touches_;
   ContactBatchBuffer wall_batch_;
   std::vector<double> previous_wall_history_;
-  std::vector<char> claimed_, matched_;
+  LinerHistoryCarry carry_liner_histories_;
 
   ContactObserver* observer_ = nullptr;
   void notify_observer();

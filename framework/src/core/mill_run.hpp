@@ -68,18 +68,20 @@ struct RunProgress {
 // A look at the engine's state at chosen simulated times (e.g. pictures): `call` runs after
 // the first step at or after `first` [s] and returns the time it wants next (infinity: no
 // more). Unused, it costs one comparison per step.
-struct TimedHook {
+template <class E> struct TimedHookOf {
   double first = std::numeric_limits<double>::infinity();
-  std::function<double(const Engine&)> call;
+  std::function<double(const E&)> call;
 };
+using TimedHook = TimedHookOf<Engine>;
 
-struct RunControl {
+template <class E> struct RunControlOf {
   std::function<void(const RunProgress&)> progress;        // every few thousand steps
   std::function<void(const RevolutionRecord&)> revolution; // at the end of each revolution
   std::function<void(const RunState&)> revolution_state;   // after `revolution`, for checkpoints
   std::function<bool()> should_stop; // asked after every step; true stops the run there
-  TimedHook timed;
+  TimedHookOf<E> timed;
 };
+using RunControl = RunControlOf<Engine>;
 
 // Steps done when turning revolution `rev` ends (rev = 0: when turning starts), at time step
 // `dt`; measurement starts at revolution_end_step(s, dt, s.settle_revolutions).
@@ -88,8 +90,13 @@ uint64_t revolution_end_step(const RunSchedule& s, double dt, int rev);
 enum class RunOutcome { finished, stopped };
 
 // Runs the schedule from wherever `engine` and `state` stand (a fresh engine and an empty
-// state start at the beginning). Throws InstabilityError when the state blows up.
-RunOutcome run_mill(Engine& engine, const RunSchedule& schedule, RunState& state,
-                    const RunControl& control);
+// state start at the beginning). Throws InstabilityError when the state blows up. One
+// protocol for both engines (mill_run_loop.hpp): core instantiates it for Engine, core3d for
+// Engine3d.
+template <class E>
+RunOutcome run_mill(E& engine, const RunSchedule& schedule, RunState& state,
+                    const RunControlOf<E>& control);
+extern template RunOutcome run_mill<Engine>(Engine&, const RunSchedule&, RunState&,
+                                            const RunControlOf<Engine>&);
 
 } // namespace millsim

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 namespace millsim {
@@ -23,12 +24,14 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
   for (const int n : model.ball_counts)
     counts.push_back(n);
 
+  const bool slab = model.kind == ModelKind::slab_3d;
   toml::table modelling{
       {"power_estimate",
        "energy dissipated in contacts per unit time, mean of per-revolution batch means, "
        "95 % Student-t interval"},
       {"full_mill_scaling",
-       "slice power x (filling x pi D^2/4 x L x density x (1 - porosity)) / slice ball mass"},
+       slab ? "slab power x mill length / slab thickness"
+            : "slice power x (filling x pi D^2/4 x L x density x (1 - porosity)) / slice ball mass"},
       {"porosity", scene.porosity},
       {"packing_2d", scene.charge.packing_2d},
       {"inertia",
@@ -39,6 +42,7 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
   };
 
   toml::table summary{
+      {"model", model_kind_name(model.kind)},
       {"power_kw", power.dissipation.mean * kw},
       {"power_kw_ci95", power.dissipation.ci95 * kw},
       {"power_torque_kw", power.torque.mean * kw},
@@ -74,6 +78,14 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
       {"modelling", std::move(modelling)},
       {"scene", scene.resolved},
   };
+  if (slab) {
+    summary.insert("slab_thickness_m", scene.slab_thickness);
+    auto* m = summary["modelling"].as_table();
+    m->erase("packing_2d");
+    m->insert("ball_count", "filling x pi D^2/4 x slab thickness x (1 - porosity) of solid "
+                            "volume; the settled porosity is measured (settled_bed)");
+    m->insert("contact_point", "middle of the overlap");
+  }
   if (power.dissipation.batches == 0) { // stopped before any measured revolution
     for (const char* key :
          {"power_kw", "power_kw_ci95", "power_torque_kw", "power_torque_kw_ci95", "estimate_gap",
@@ -115,6 +127,22 @@ std::string summary_json(const toml::table& summary) {
   std::ostringstream out;
   out << toml::json_formatter{summary} << '\n';
   return out.str();
+}
+
+toml::table settled_bed_table(const BedPacking& bed, const MillModel& model,
+                              const SceneSpec& scene) {
+  const double solid = model.slice_mass / scene.charge.density; // [m^3]
+  const double slab = std::numbers::pi / 4.0 * scene.mill_diameter * scene.mill_diameter *
+                      scene.slab_thickness;
+  return toml::table{
+      {"solid_fraction", bed.solid_fraction},
+      {"porosity", 1.0 - bed.solid_fraction},
+      {"sampled_volume_m3", bed.sampled_volume},
+      {"realised_filling", bed.solid_fraction > 0.0 ? solid / bed.solid_fraction / slab : 0.0},
+      {"how", "share of lattice points inside a sphere, farther than two largest diameters from "
+              "the liner's inner circle and below the bed's surface less two diameters, when "
+              "settling ends"},
+  };
 }
 
 std::string summary_text(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,

@@ -1,6 +1,7 @@
 // summary.json and the terminal summary of a finished run.
 #pragma once
 
+#include "core3d/charge_3d.hpp"
 #include "output/power_figures.hpp"
 #include "setup/mill_setup.hpp"
 #include "scene/scene.hpp"
@@ -23,6 +24,10 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
                           const RunTiming& timing);
 
 std::string summary_json(const toml::table& summary);
+// summary.json's settled_bed of a slab: the measured solid fraction and porosity, and the
+// filling the bed realises at that packing (its bulk volume over pi D^2/4 x slab thickness).
+toml::table settled_bed_table(const BedPacking& bed, const MillModel& model,
+                              const SceneSpec& scene);
 
 // A short table for the terminal.
 std::string summary_text(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,

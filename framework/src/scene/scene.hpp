@@ -37,8 +37,18 @@ struct OutputOptions {
   bool any() const { return impact_spectra || wear_map || charge_profile || vtk_every > 0.0; }
 };
 
+// What is simulated: the paper's 2D slice of discs, or spheres in a slab of the mill that is
+// periodic along its axis.
+enum class ModelKind { slice_2d, slab_3d };
+inline const char* model_kind_name(ModelKind k) {
+  return k == ModelKind::slice_2d ? "slice_2d" : "slab_3d";
+}
+
 struct SceneSpec {
   std::string source; // where the scene came from, for messages
+
+  ModelKind model = ModelKind::slice_2d; // [model] kind
+  double slab_thickness = 0.0;           // [m], slab_3d only: the period along the axis
 
   double mill_diameter;           // [m]
   double mill_length;             // [m]

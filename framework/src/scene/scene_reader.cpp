@@ -29,9 +29,9 @@ constexpr double max_density = 1e5;          // [kg/m^3]
 constexpr double min_ball_diameter = 1e-5;   // [m]
 // [uncertain] and [validation] are read by millsim predict and validate (the uncertainty
 // room): every other command runs the nominal scene.
-const std::vector<std::string> known_tables = {"mill",   "liner",     "charge",    "contact",
-                                               "run",    "plugins",   "output",    "uncertain",
-                                               "validation"};
+const std::vector<std::string> known_tables = {"mill",    "liner",     "charge",     "contact",
+                                               "run",     "plugins",   "output",     "uncertain",
+                                               "validation", "model"};
 
 const toml::table* sub_table(const toml::table& scene, std::string_view name,
                              const std::string& source) {
@@ -308,6 +308,22 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
     mill.resolve("rpm", s.mill_rpm);
   }
   mill.reject_unknown();
+
+  // [model] goes into the resolved scene only when given, so that a 2D scene resolves (and
+  // identifies its checkpoints) as before.
+  if (const toml::table* model_in = sub_table(scene, "model", source)) {
+    TableReader model(model_in, "model", source, section("model"), s.places);
+    s.model = model.text("kind", "slice_2d", {"slice_2d", "slab_3d"}) == "slab_3d"
+                  ? ModelKind::slab_3d
+                  : ModelKind::slice_2d;
+    if (s.model == ModelKind::slab_3d)
+      s.slab_thickness =
+          model.number("slab_thickness", std::nullopt, {0.0, max_mill_length, true, false}, "m");
+    else if (model.has("slab_thickness"))
+      throw SceneError(model.place("slab_thickness"), "model.slab_thickness",
+                       "only a slab has a thickness: set model.kind = \"slab_3d\" or drop the key");
+    model.reject_unknown();
+  }
 
   TableReader liner(sub_table(scene, "liner", source), "liner", source, section("liner"), s.places);
   // "profile" is the host's own geometry: an outline from a file, which no plugin can read

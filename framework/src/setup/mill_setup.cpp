@@ -2,6 +2,7 @@
 
 #include "core/constants.hpp"
 #include "core/outline_check.hpp"
+#include "core3d/charge_3d.hpp"
 #include "plugins/contact_model.hpp"
 #include "scene/resource_limits.hpp"
 #include "scene/scene_error.hpp"
@@ -9,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -67,14 +69,14 @@ double memory_estimate(const SceneSpec& scene, double balls) {
 // Refuses, before anything is allocated, a scene whose charge is not a charge (fewer than two
 // balls), whose revolution is too short for the run protocol, or whose memory or run length
 // passes its limit (resource_limits.hpp). Returns the run's particle-steps (balls x steps).
-double check_run_size(const SceneSpec& scene, double mill_area) {
-  const double balls = ball_count_exact(scene.charge, mill_area);
+double check_run_size(const SceneSpec& scene, double balls) {
   if (!(balls >= 1.5))
     throw SceneError(scene.place("charge.packing_2d"), "charge.filling",
-                     fmt::format("filling x packing_2d of the mill's cross-section holds {:.3g} "
-                                 "balls; a charge needs at least two: raise charge.filling or "
-                                 "charge.packing_2d, or use smaller balls",
-                                 balls));
+                     fmt::format("the charge holds {:.3g} balls; a charge needs at least two: "
+                                 "raise charge.filling{}, or use smaller balls",
+                                 balls,
+                                 scene.model == ModelKind::slice_2d ? " or charge.packing_2d"
+                                                                    : " or model.slab_thickness"));
   const std::string speed_key = scene.rpm_given ? "mill.rpm" : "mill.critical_speed_fraction";
   const double revolution_steps = 60.0 / scene.mill_rpm / scene.time_step;
   if (!(revolution_steps >= parts_per_revolution))
@@ -102,6 +104,77 @@ double check_run_size(const SceneSpec& scene, double mill_area) {
                                end_time));
   }
   return balls * steps;
+}
+
+// Spheres of each size class in the slab: the bed's solid volume, filling x pi D^2/4 x slab
+// thickness x (1 - porosity), split by the classes' mass fractions (rounded to the nearest).
+std::vector<int> slab_ball_counts(const SceneSpec& scene, double mill_area) {
+  const double solid =
+      scene.charge.filling * mill_area * scene.slab_thickness * (1.0 - scene.porosity);
+  std::vector<int> counts;
+  for (const SizeClass& c : scene.charge.sizes) {
+    const double volume = std::numbers::pi / 6.0 * c.diameter * c.diameter * c.diameter;
+    counts.push_back(static_cast<int>(std::llround(c.mass_fraction * solid / volume)));
+  }
+  return counts;
+}
+
+// The slab's engine set-up: spheres placed loosely (largest first in the list), both laws in
+// 3D, the slab no thinner than the engine's minimum image allows.
+void build_slab(const SceneSpec& scene, const std::vector<int>& counts, double free_radius,
+                MillModel& model) {
+  model.kind = ModelKind::slab_3d;
+  if (scene.output.any())
+    throw SceneError(scene.place("output"), "output",
+                     "the observers and VTK frames of [output] do not run on model.kind = "
+                     "\"slab_3d\" yet; switch them off for a slab");
+  model.ball_counts = counts;
+  model.balls = std::accumulate(counts.begin(), counts.end(), 0);
+  std::vector<double> radii;
+  for (size_t k = 0; k < counts.size(); ++k)
+    radii.insert(radii.end(), static_cast<size_t>(counts[k]), 0.5 * scene.charge.sizes[k].diameter);
+  std::stable_sort(radii.begin(), radii.end(), std::greater<>());
+  Engine3dSetup s;
+  try {
+    s.balls = place_spheres_loosely(radii, scene.charge.density, free_radius, scene.slab_thickness,
+                                    scene.seed);
+  } catch (const std::runtime_error& e) {
+    throw SceneError(scene.place("charge.filling"), "charge.filling", e.what());
+  }
+  if (const double thinnest = Engine3d::minimum_period(s.balls); scene.slab_thickness < thinnest)
+    throw SceneError(scene.place("model.slab_thickness"), "model.slab_thickness",
+                     fmt::format("a slab of {:.4g} m is too thin for balls of up to {:.4g} m: it "
+                                 "must be at least {:.4g} m (twice the largest diameter and the "
+                                 "neighbour list's skin), so that two balls touch through one "
+                                 "periodic image at most",
+                                 scene.slab_thickness, 2.0 * s.balls.radius.maxCoeff(), thinnest));
+  for (const auto& [law, table] : {std::pair{&scene.contact, "contact"},
+                                   std::pair{&scene.ball_liner_contact, "contact.ball_liner"}}) {
+    try {
+      require_contact_law_3d(*law->plugin);
+    } catch (const PluginError& e) {
+      const std::string key = std::string(table) + ".law";
+      throw SceneError(scene.place(key), key, e.what());
+    }
+  }
+  s.liner = model.setup.liner;
+  s.ball_ball = std::make_shared<const ContactModel>(make_model(scene, scene.contact, "contact"));
+  s.ball_liner = std::make_shared<const ContactModel>(
+      make_model(scene, scene.ball_liner_contact, "contact.ball_liner"));
+  // The 2D set-up keeps the liner and the laws (single-contact checks read them); its charge
+  // stays empty.
+  model.setup.ball_ball = s.ball_ball;
+  model.setup.ball_liner = s.ball_liner;
+  model.setup.time_step = scene.time_step;
+  s.time_step = scene.time_step;
+  s.gravity = {0.0, -standard_gravity, 0.0};
+  s.period = scene.slab_thickness;
+  model.slice_mass = s.balls.mass.sum();
+  model.mass_scale = scene.mill_length / scene.slab_thickness;
+  model.mill_mass = model.slice_mass * model.mass_scale;
+  model.setup_3d = std::move(s);
+  model.schedule = {scene.settle_time, scene.settle_revolutions, scene.revolutions,
+                    2.0 * std::numbers::pi * scene.mill_rpm / 60.0, scene.target_ci};
 }
 
 } // namespace
@@ -134,7 +207,13 @@ MillModel build_mill(const SceneSpec& requested) {
   SceneSpec scene = requested;
   const double radius = 0.5 * scene.mill_diameter;
   const double mill_area = std::numbers::pi * radius * radius;
-  model.particle_steps = check_run_size(scene, mill_area);
+  if (scene.model == ModelKind::slab_3d) scene.charge.inertia = Inertia::sphere;
+  const std::vector<int> sphere_counts =
+      scene.model == ModelKind::slab_3d ? slab_ball_counts(scene, mill_area) : std::vector<int>{};
+  model.particle_steps = check_run_size(
+      scene, scene.model == ModelKind::slab_3d
+                 ? std::accumulate(sphere_counts.begin(), sphere_counts.end(), 0.0)
+                 : ball_count_exact(scene.charge, mill_area));
   model.restitution = realise_restitution(scene);
   model.time_steps = time_step_advice(scene);
   if (scene.time_step >= model.time_steps.critical) {
@@ -172,6 +251,10 @@ MillModel build_mill(const SceneSpec& requested) {
     throw SceneError(scene.place("liner.geometry"), "liner.geometry",
                      fmt::format("{} built an outline that crosses itself: primitives {} and {}",
                                  liner_name, crossing->first, crossing->second));
+  }
+  if (scene.model == ModelKind::slab_3d) {
+    build_slab(scene, sphere_counts, free_radius, model);
+    return model;
   }
   model.ball_counts = ball_counts(scene.charge, mill_area);
   model.balls = std::accumulate(model.ball_counts.begin(), model.ball_counts.end(), 0);

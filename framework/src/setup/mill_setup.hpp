@@ -5,8 +5,10 @@
 #include "calibrate/scene_restitution.hpp"
 #include "core/engine.hpp"
 #include "core/mill_run.hpp"
+#include "core3d/engine_3d.hpp"
 #include "scene/scene.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace millsim {
@@ -24,13 +26,16 @@ struct TimeStepAdvice {
 TimeStepAdvice time_step_advice(const SceneSpec& scene);
 
 struct MillModel {
-  EngineSetup setup;
+  ModelKind kind = ModelKind::slice_2d;
+  EngineSetup setup;                     // slice_2d
+  std::optional<Engine3dSetup> setup_3d; // slab_3d: the spheres, placed loosely, to settle
   RunSchedule schedule;
   std::vector<int> ball_counts; // per size class, in the scene's order
   int balls = 0;
-  double slice_mass; // [kg]
+  double slice_mass; // [kg] (slab_3d: of the slab)
   double mill_mass;  // ball mass in the real mill: J pi D^2/4 L rho (1 - porosity) [kg]
-  double mass_scale; // mill_mass / slice_mass [1]
+                     // (slab_3d: the slab's x mill length / slab thickness)
+  double mass_scale; // mill_mass / slice_mass [1] (slab_3d: mill length / slab thickness)
   double liner_area; // free cross-section inside the liner [m^2]
   TimeStepAdvice time_steps;
   double particle_steps = 0.0; // balls x time steps of the whole run, estimated before it
@@ -41,7 +46,9 @@ struct MillModel {
 inline double mill_kw_per_slice_w(double mass_scale) { return mass_scale / 1000.0; }
 
 // Builds the liner and the charge (placed at random, reproducible from run.seed), with the
-// contact laws' restitution calibrated to be realised (realise_restitution). Throws
+// contact laws' restitution calibrated to be realised (realise_restitution). For slab_3d
+// the charge is spheres, filling x pi D^2/4 x slab thickness x (1 - porosity) of them by
+// volume, placed loosely across the slab for the run's settling to pack. Throws
 // SceneError when the time step is unstable, a restitution cannot be realised or the
 // charge does not fit.
 MillModel build_mill(const SceneSpec& requested);

@@ -1,0 +1,54 @@
+// Which of last step's liner contacts of one ball passes its history to which of this step's:
+// the rule the 2D and the 3D engines share (a ball's liner contacts are the same 2D distance
+// problem in both).
+#pragma once
+
+#include "core/liner.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace millsim {
+
+class LinerHistoryCarry {
+public:
+  // Carries the histories of one ball's contacts of last step (`before_count` of them, the
+  // feature of k given by before(k), rows of `width` doubles from `before_history`) over to its
+  // contacts of this step (now(c), rows from `now_history`): first every contact on the same
+  // feature as last step, then the rest from a neighbouring feature the ball slid from. In one
+  // pass, a new contact (a lifter face) could take the history of a neighbour that persists
+  // (the shell under it). A contact that takes no history keeps what its row held (zeros).
+  template <class Before, class Now>
+  void operator()(const Liner& liner, size_t before_count, Before before,
+                  const double* before_history, size_t now_count, Now now, double* now_history,
+                  size_t width) {
+    if (before_count == 0) return;
+    if (before_count == 1 && now_count == 1 && before(0) == now(0)) { // the common case
+      std::copy_n(before_history, width, now_history);
+      return;
+    }
+    claimed_.assign(before_count, 0);
+    matched_.assign(now_count, 0);
+    for (const bool same_feature : {true, false}) {
+      for (size_t c = 0; c < now_count; ++c) {
+        if (matched_[c]) continue;
+        for (size_t k = 0; k < before_count; ++k) {
+          const int32_t was = before(k);
+          const int32_t is = now(c);
+          if (claimed_[k] || !(same_feature ? was == is : liner.adjacent(was, is))) continue;
+          claimed_[k] = 1;
+          matched_[c] = 1;
+          std::copy_n(before_history + k * width, width, now_history + c * width);
+          break;
+        }
+      }
+    }
+  }
+
+private:
+  std::vector<char> claimed_, matched_;
+};
+
+} // namespace millsim

@@ -1,0 +1,434 @@
+#include "core3d/engine_3d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace millsim {
+
+namespace {
+
+// As in the 2D engine: the Verlet skin as a fraction of the smallest radius.
+constexpr double skin_fraction = 0.4;
+
+double skin_of(const Balls3d& b) { return b.size() ? skin_fraction * b.radius.minCoeff() : 0.0; }
+
+double grid_extent(const Engine3dSetup& s) {
+  if (s.domain_half_extent > 0.0) return s.domain_half_extent;
+  if (!s.liner.empty()) return Liner(s.liner, 0.0).outer_radius();
+  throw std::invalid_argument("an engine without a liner needs domain_half_extent");
+}
+
+std::optional<Liner> make_liner(const std::vector<millsim_primitive>& outline, const Balls3d& b) {
+  if (outline.empty()) return std::nullopt;
+  return Liner(outline, b.size() ? b.radius.maxCoeff() : 0.0);
+}
+
+void check_law(const std::shared_ptr<const ContactModel>& law, const char* what) {
+  if (!law) throw std::invalid_argument(std::string("the 3D engine needs a ") + what + " law");
+  require_contact_law_3d(law->plugin()); // a 2D-only law is refused with the host's message
+}
+
+inline void cross(const double* a, const double* b, double* out) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+} // namespace
+
+double Engine3d::minimum_period(const Balls3d& balls) {
+  if (balls.size() == 0) return 0.0;
+  return 2.0 * (2.0 * balls.radius.maxCoeff() + skin_of(balls));
+}
+
+Engine3d::Engine3d(Engine3dSetup setup)
+    : balls_(std::move(setup.balls)), liner_(make_liner(setup.liner, balls_)),
+      ball_ball_(std::move(setup.ball_ball)), ball_liner_(std::move(setup.ball_liner)),
+      dt_(setup.time_step), gravity_(setup.gravity), period_(setup.period),
+      inverse_period_(1.0 / setup.period), escape_radius_(1.5 * grid_extent(setup)),
+      skin_(skin_of(balls_)), inflated_radius_(balls_.radius + 0.5 * skin_),
+      grid_(grid_extent(setup), setup.period > 0.0 ? setup.period : 1.0,
+            balls_.size() ? 2.0 * inflated_radius_.maxCoeff() : 1.0) {
+  check_law(ball_ball_, "ball-ball");
+  if (liner_) check_law(ball_liner_, "ball-liner");
+  if (!(period_ > 0.0) || !std::isfinite(period_))
+    throw std::invalid_argument("the slab's thickness must be a positive number of metres");
+  if (period_ < minimum_period(balls_)) {
+    std::ostringstream why;
+    why << "a slab of " << period_ << " m is too thin for balls of up to "
+        << 2.0 * balls_.radius.maxCoeff() << " m: it must be at least " << minimum_period(balls_)
+        << " m (twice the largest diameter and the neighbour list's skin), so that two balls "
+           "touch through one periodic image at most and no ball touches its own";
+    throw std::invalid_argument(why.str());
+  }
+  pair_batch_.history_width = ball_ball_->history_width_3d();
+  if (ball_liner_) wall_batch_.history_width = ball_liner_->history_width_3d();
+  inverse_mass_ = balls_.mass.inverse();
+  inverse_inertia_ = balls_.inertia.inverse();
+  fx_ = fy_ = fz_ = tx_ = ty_ = tz_ = Eigen::ArrayXd::Zero(balls_.size());
+  compute_forces(0.0);
+}
+
+void Engine3d::kick(double h, bool drift) {
+  Balls3d& b = balls_;
+  const auto n = static_cast<size_t>(b.size());
+  const double gx = gravity_[0], gy = gravity_[1], gz = gravity_[2];
+  for (size_t i = 0; i < n; ++i) {
+    const double im = inverse_mass_[i];
+    const double ii = inverse_inertia_[i];
+    b.vx[i] += h * (fx_[i] * im + gx);
+    b.vy[i] += h * (fy_[i] * im + gy);
+    b.vz[i] += h * (fz_[i] * im + gz);
+    b.wx[i] += h * tx_[i] * ii;
+    b.wy[i] += h * ty_[i] * ii;
+    b.wz[i] += h * tz_[i] * ii;
+    if (drift) {
+      b.x[i] += dt_ * b.vx[i];
+      b.y[i] += dt_ * b.vy[i];
+      b.z[i] += dt_ * b.vz[i];
+    }
+  }
+}
+
+void Engine3d::step() {
+  kick(0.5 * dt_, true);
+  mill_angle_ += mill_omega_ * dt_;
+  time_ += dt_;
+  ++steps_;
+  compute_forces(dt_);
+  kick(0.5 * dt_, false);
+}
+
+void Engine3d::compute_forces(double elapsed) {
+  for (auto* a : {&fx_, &fy_, &fz_, &tx_, &ty_, &tz_})
+    a->setZero();
+  if (neighbours_stale()) build_neighbours();
+  ball_ball_forces(elapsed);
+  if (liner_) ball_liner_forces(elapsed);
+}
+
+bool Engine3d::neighbours_stale() const {
+  if (x_at_build_.size() != balls_.size()) return true;
+  const double limit = 0.25 * skin_ * skin_;
+  return ((balls_.x - x_at_build_).square() + (balls_.y - y_at_build_).square() +
+          (balls_.z - z_at_build_).square())
+             .maxCoeff() > limit;
+}
+
+void Engine3d::build_neighbours() {
+  Balls3d& b = balls_;
+  // Positions wrap into [0, period) here only, so that the displacement since the last build
+  // stays a plain difference; contacts use the minimum image and do not care.
+  b.z -= period_ * (b.z * inverse_period_).floor();
+  grid_.overlapping_pairs(b.x.data(), b.y.data(), b.z.data(), inflated_radius_.data(),
+                          static_cast<size_t>(b.size()), neighbours_);
+  x_at_build_ = b.x;
+  y_at_build_ = b.y;
+  z_at_build_ = b.z;
+  const size_t width = pair_batch_.history_width;
+  neighbour_history_.assign(neighbours_.size() * width, 0.0);
+  size_t old = 0;
+  for (size_t k = 0; k < neighbours_.size(); ++k) {
+    const BallPair p = neighbours_[k];
+    while (old < previous_pairs_.size() &&
+           (previous_pairs_[old].i < p.i ||
+            (previous_pairs_[old].i == p.i && previous_pairs_[old].j < p.j)))
+      ++old;
+    if (old < previous_pairs_.size() && previous_pairs_[old] == p)
+      std::copy_n(previous_pair_history_.data() + old * width, width,
+                  neighbour_history_.data() + k * width);
+  }
+}
+
+void Engine3d::ball_ball_forces(double elapsed) {
+  const Balls3d& b = balls_;
+  const size_t width = pair_batch_.history_width;
+  contact_slots_.clear();
+  for (size_t k = 0; k < neighbours_.size(); ++k) {
+    const uint32_t i = neighbours_[k].i;
+    const uint32_t j = neighbours_[k].j;
+    const double dx = b.x[i] - b.x[j];
+    const double dy = b.y[i] - b.y[j];
+    const double dz = minimum_image(b.z[i] - b.z[j], period_, inverse_period_);
+    const double reach = b.radius[i] + b.radius[j];
+    if (dx * dx + dy * dy + dz * dz < reach * reach)
+      contact_slots_.push_back(static_cast<uint32_t>(k));
+    else // a pair that does not touch forgets its history
+      std::fill_n(neighbour_history_.data() + k * width, width, 0.0);
+  }
+  const size_t n = contact_slots_.size();
+  ContactBatch3dBuffer& batch = pair_batch_;
+  batch.resize(n);
+  pairs_.resize(n);
+  double max_ratio = max_overlap_ratio_;
+  for (size_t c = 0; c < n; ++c) {
+    const uint32_t k = contact_slots_[c];
+    const BallPair p = neighbours_[k];
+    const uint32_t i = p.i;
+    const uint32_t j = p.j;
+    const double d[3] = {b.x[i] - b.x[j], b.y[i] - b.y[j],
+                         minimum_image(b.z[i] - b.z[j], period_, inverse_period_)};
+    const double dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    double* nv = batch.normal.data() + 3 * c;
+    if (dist > 0.0) { // the 2D engine's arithmetic, so that a charge in one plane follows it
+      const double inverse_dist = 1.0 / dist;
+      for (int a = 0; a < 3; ++a)
+        nv[a] = d[a] * inverse_dist;
+    } else {
+      nv[0] = 1.0, nv[1] = 0.0, nv[2] = 0.0;
+    }
+    const double ri = b.radius[i];
+    const double rj = b.radius[j];
+    const double overlap = ri + rj - dist;
+    // The contact point is the middle of the overlap: a_i, a_j from the centres.
+    const double ai = ri - 0.5 * overlap;
+    const double aj = rj - 0.5 * overlap;
+    const double dv[3] = {b.vx[i] - b.vx[j], b.vy[i] - b.vy[j], b.vz[i] - b.vz[j]};
+    const double spin[3] = {ai * b.wx[i] + aj * b.wx[j], ai * b.wy[i] + aj * b.wy[j],
+                            ai * b.wz[i] + aj * b.wz[j]};
+    double spin_x_n[3];
+    cross(spin, nv, spin_x_n);
+    const double rate = dv[0] * nv[0] + dv[1] * nv[1] + dv[2] * nv[2];
+    double* vt = batch.tangential_velocity.data() + 3 * c;
+    for (int a = 0; a < 3; ++a)
+      vt[a] = dv[a] - rate * nv[a] - spin_x_n[a]; // (spin x n) . n = 0
+    double* ws = batch.relative_spin.data() + 3 * c;
+    ws[0] = b.wx[i] - b.wx[j];
+    ws[1] = b.wy[i] - b.wy[j];
+    ws[2] = b.wz[i] - b.wz[j];
+    batch.overlap[c] = overlap;
+    batch.overlap_rate[c] = -rate;
+    batch.r_eff[c] = ri * rj / (ri + rj);
+    batch.m_eff[c] = b.mass[i] * b.mass[j] / (b.mass[i] + b.mass[j]);
+    max_ratio = std::max(max_ratio, overlap / std::min(ri, rj));
+    pairs_[c] = p;
+    // The law's row as it left it; evaluate_3d turns its tangent vectors into this plane.
+    std::copy_n(neighbour_history_.data() + k * width, width, batch.history.data() + c * width);
+  }
+  max_overlap_ratio_ = max_ratio;
+
+  millsim_contact_batch_3d view = batch.view(elapsed);
+  if (n > 0) ball_ball_->evaluate_3d(view);
+
+  auto& ledger = ledger_.dissipated[ball_ball];
+  double output_sum = 0.0;
+  for (size_t c = 0; c < n; ++c) {
+    const uint32_t i = pairs_[c].i;
+    const uint32_t j = pairs_[c].j;
+    const double* nv = batch.normal.data() + 3 * c;
+    const double* ft = batch.force_tangential.data() + 3 * c;
+    const double* roll = batch.torque_rolling.data() + 3 * c;
+    const double fn = batch.force_normal[c];
+    const double f[3] = {fn * nv[0] + ft[0], fn * nv[1] + ft[1], fn * nv[2] + ft[2]};
+    fx_[i] += f[0], fy_[i] += f[1], fz_[i] += f[2];
+    fx_[j] -= f[0], fy_[j] -= f[1], fz_[j] -= f[2];
+    // Torque of F_t at the contact point: -a n x F_t on each ball (the normal force has none).
+    double n_x_ft[3];
+    cross(nv, ft, n_x_ft);
+    const double half = 0.5 * batch.overlap[c];
+    const double ai = b.radius[i] - half;
+    const double aj = b.radius[j] - half;
+    tx_[i] += -ai * n_x_ft[0] + roll[0];
+    ty_[i] += -ai * n_x_ft[1] + roll[1];
+    tz_[i] += -ai * n_x_ft[2] + roll[2];
+    tx_[j] += -aj * n_x_ft[0] - roll[0];
+    ty_[j] += -aj * n_x_ft[1] - roll[1];
+    tz_[j] += -aj * n_x_ft[2] - roll[2];
+    ledger[normal_damping] += batch.work_normal_damping[c];
+    ledger[tangential_damping] += batch.work_tangential_damping[c];
+    ledger[friction_slip] += batch.work_friction_slip[c];
+    output_sum += fn + ft[0] + ft[1] + ft[2] + roll[0] + roll[1] + roll[2] +
+                  batch.work_normal_damping[c] + batch.work_tangential_damping[c] +
+                  batch.work_friction_slip[c];
+    std::copy_n(batch.history.data() + c * width, width,
+                neighbour_history_.data() + contact_slots_[c] * width);
+  }
+  check_law_output(output_sum, *ball_ball_, "ball-ball");
+  std::swap(previous_pairs_, pairs_);
+  previous_pair_history_.assign(batch.history.begin(), batch.history.end());
+}
+
+void Engine3d::ball_liner_forces(double elapsed) {
+  const Balls3d& b = balls_;
+  const double cos_a = std::cos(mill_angle_);
+  const double sin_a = std::sin(mill_angle_);
+  const double inner = liner_->inner_radius();
+  const size_t width = wall_batch_.history_width;
+  ContactBatch3dBuffer& batch = wall_batch_;
+  walls_.clear();
+  batch.resize(0);
+  size_t old_begin = 0; // last step's contacts of the current ball: [old_begin, old_end)
+  for (uint32_t i = 0; i < static_cast<uint32_t>(b.size()); ++i) {
+    const double ri = b.radius[i];
+    const double from_axis = ri + std::sqrt(b.x[i] * b.x[i] + b.y[i] * b.y[i]);
+    if (from_axis <= inner) continue; // nowhere near the liner
+    const double mx = cos_a * b.x[i] + sin_a * b.y[i];
+    const double my = -sin_a * b.x[i] + cos_a * b.y[i];
+    touches_.clear();
+    liner_->touches(mx, my, ri, touches_);
+    while (old_begin < previous_walls_.size() && previous_walls_[old_begin].ball < i)
+      ++old_begin;
+    size_t old_end = old_begin;
+    while (old_end < previous_walls_.size() && previous_walls_[old_end].ball == i)
+      ++old_end;
+    if (touches_.empty()) continue;
+    const size_t first = walls_.size();
+    batch.resize(first + touches_.size());
+    for (size_t t = 0; t < touches_.size(); ++t) {
+      const LinerTouch& touch = touches_[t];
+      const size_t c = first + t;
+      double* nv = batch.normal.data() + 3 * c;
+      nv[0] = cos_a * touch.nx - sin_a * touch.ny;
+      nv[1] = sin_a * touch.nx + cos_a * touch.ny;
+      nv[2] = 0.0; // the extruded liner's normal lies in the cross-section
+      // The liner's surface point p, and the contact point c in the middle of the overlap,
+      // p - (overlap / 2) n, a = r - overlap / 2 from the centre.
+      const double px = cos_a * touch.px - sin_a * touch.py;
+      const double py = sin_a * touch.px + cos_a * touch.py;
+      const double half = 0.5 * touch.overlap;
+      const double a = ri - half;
+      const double cx = px - half * nv[0];
+      const double cy = py - half * nv[1];
+      walls_.push_back({i, touch.feature, touch.surface, cx, cy});
+      // Normal rate: the ball's velocity against the liner's at p, as the 2D engine (the
+      // liner's velocity at c differs from it along the tangent only).
+      const double rate =
+          (b.vx[i] + mill_omega_ * py) * nv[0] + (b.vy[i] - mill_omega_ * px) * nv[1];
+      // Tangential: the ball's material at c, v - a w x n, against the liner's, w_mill z x c.
+      const double w[3] = {b.wx[i], b.wy[i], b.wz[i]};
+      double w_x_n[3];
+      cross(w, nv, w_x_n);
+      const double dv[3] = {b.vx[i] + mill_omega_ * cy, b.vy[i] - mill_omega_ * cx, b.vz[i]};
+      const double along = dv[0] * nv[0] + dv[1] * nv[1];
+      double* vt = batch.tangential_velocity.data() + 3 * c;
+      for (int k = 0; k < 3; ++k)
+        vt[k] = dv[k] - along * nv[k] - a * w_x_n[k];
+      double* ws = batch.relative_spin.data() + 3 * c;
+      ws[0] = w[0], ws[1] = w[1], ws[2] = w[2] - mill_omega_;
+      batch.overlap[c] = touch.overlap;
+      batch.overlap_rate[c] = -rate;
+      batch.r_eff[c] = ri;
+      batch.m_eff[c] = b.mass[i];
+      max_overlap_ratio_ = std::max(max_overlap_ratio_, touch.overlap / ri);
+    }
+    carry_liner_histories_(
+        *liner_, old_end - old_begin,
+        [&](size_t k) { return previous_walls_[old_begin + k].feature; },
+        previous_wall_history_.data() + old_begin * width, touches_.size(),
+        [&](size_t c) { return walls_[first + c].feature; }, batch.history.data() + first * width,
+        width);
+  }
+
+  const size_t n = walls_.size();
+  millsim_contact_batch_3d view = batch.view(elapsed);
+  if (n > 0) ball_liner_->evaluate_3d(view);
+
+  double liner_torque = 0.0; // about +z, of the liner's forces on the charge
+  double output_sum = 0.0;
+  for (size_t c = 0; c < n; ++c) {
+    const WallContact3d& w = walls_[c];
+    const uint32_t i = w.ball;
+    const double* nv = batch.normal.data() + 3 * c;
+    const double* ft = batch.force_tangential.data() + 3 * c;
+    const double* roll = batch.torque_rolling.data() + 3 * c;
+    const double fn = batch.force_normal[c];
+    const double f[3] = {fn * nv[0] + ft[0], fn * nv[1] + ft[1], fn * nv[2] + ft[2]};
+    fx_[i] += f[0], fy_[i] += f[1], fz_[i] += f[2];
+    double n_x_ft[3];
+    cross(nv, ft, n_x_ft);
+    const double a = b.radius[i] - 0.5 * batch.overlap[c];
+    tx_[i] += -a * n_x_ft[0] + roll[0];
+    ty_[i] += -a * n_x_ft[1] + roll[1];
+    tz_[i] += -a * n_x_ft[2] + roll[2];
+    liner_torque += w.cx * f[1] - w.cy * f[0] + roll[2];
+    auto& ledger =
+        ledger_.dissipated[w.surface == MILLSIM_SURFACE_LIFTER ? ball_lifter : ball_shell];
+    ledger[normal_damping] += batch.work_normal_damping[c];
+    ledger[tangential_damping] += batch.work_tangential_damping[c];
+    ledger[friction_slip] += batch.work_friction_slip[c];
+    output_sum += fn + ft[0] + ft[1] + ft[2] + roll[0] + roll[1] + roll[2] +
+                  batch.work_normal_damping[c] + batch.work_tangential_damping[c] +
+                  batch.work_friction_slip[c];
+  }
+  check_law_output(output_sum, *ball_liner_, "ball-liner");
+  ledger_.liner_work += mill_omega_ * liner_torque * elapsed;
+  std::swap(previous_walls_, walls_);
+  previous_wall_history_.assign(batch.history.begin(), batch.history.end());
+}
+
+void Engine3d::check_law_output(double output_sum, const ContactModel& law,
+                                const char* pair_class) const {
+  if (std::isfinite(output_sum)) return;
+  std::ostringstream why;
+  why << "the contact law '" << law.plugin().name() << "' (" << law.plugin().path().string()
+      << ") returned a non-finite force, torque or work for a 3D " << pair_class
+      << " contact at t = " << time_ << " s; the law is broken, fix its force_3d()";
+  throw InstabilityError(why.str());
+}
+
+double Engine3d::kinetic_energy() const {
+  const Balls3d& b = balls_;
+  return 0.5 * (b.mass * (b.vx.square() + b.vy.square() + b.vz.square())).sum() +
+         0.5 * (b.inertia * (b.wx.square() + b.wy.square() + b.wz.square())).sum();
+}
+
+double Engine3d::potential_energy() const {
+  const Balls3d& b = balls_;
+  return -(b.mass * (gravity_[0] * b.x + gravity_[1] * b.y + gravity_[2] * b.z)).sum();
+}
+
+std::vector<ContactState3d> Engine3d::contacts() const {
+  std::vector<ContactState3d> out;
+  auto add = [&](const ContactBatch3dBuffer& batch, const std::vector<double>& history, size_t c,
+                 uint32_t ball, int32_t other, bool liner) {
+    const double* nv = batch.normal.data() + 3 * c;
+    const double* ft = batch.force_tangential.data() + 3 * c;
+    const double* h = history.data() + c * batch.history_width;
+    out.push_back({ball, other, liner, batch.overlap[c], batch.force_normal[c],
+                   {nv[0], nv[1], nv[2]}, {ft[0], ft[1], ft[2]},
+                   std::vector<double>(h, h + batch.history_width)});
+  };
+  for (size_t c = 0; c < previous_pairs_.size(); ++c)
+    add(pair_batch_, previous_pair_history_, c, previous_pairs_[c].i,
+        static_cast<int32_t>(previous_pairs_[c].j), false);
+  for (size_t c = 0; c < previous_walls_.size(); ++c)
+    add(wall_batch_, previous_wall_history_, c, previous_walls_[c].ball, previous_walls_[c].feature,
+        true);
+  return out;
+}
+
+double Engine3d::take_max_overlap_ratio() {
+  const double r = max_overlap_ratio_;
+  max_overlap_ratio_ = 0.0;
+  return r;
+}
+
+std::string Engine3d::instability() const {
+  std::ostringstream why;
+  const Balls3d& b = balls_;
+  for (Eigen::Index i = 0; i < b.size(); ++i) {
+    const double values[] = {b.x[i],  b.y[i],  b.z[i],  b.vx[i], b.vy[i],
+                             b.vz[i], b.wx[i], b.wy[i], b.wz[i]};
+    for (const double v : values) {
+      if (!std::isfinite(v)) {
+        why << "ball " << i << " has a non-finite position or velocity at t = " << time_ << " s";
+        return why.str();
+      }
+    }
+    if (std::hypot(b.x[i], b.y[i]) > escape_radius_) {
+      why << "ball " << i << " left the mill at t = " << time_ << " s (at "
+          << std::hypot(b.x[i], b.y[i]) << " m from the axis)";
+      return why.str();
+    }
+  }
+  if (max_overlap_ratio_ > 0.5) {
+    why << "an overlap reached " << max_overlap_ratio_ << " of a ball radius by t = " << time_
+        << " s: the contacts are too soft or the time step too large";
+    return why.str();
+  }
+  return {};
+}
+
+} // namespace millsim

@@ -1,0 +1,29 @@
+#include "core3d/mill_run_3d.hpp"
+
+#include "core/mill_run_loop.hpp"
+
+#include <cmath>
+
+namespace millsim {
+
+double watch_gravity(const Engine3d& engine) {
+  const auto& g = engine.gravity();
+  return std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+}
+
+double watch_container_radius(const Engine3d& engine) {
+  if (const Liner* liner = engine.liner()) return liner->inner_radius();
+  const Balls3d& b = engine.balls();
+  return (b.x.square() + b.y.square()).sqrt().maxCoeff() + b.radius.maxCoeff();
+}
+
+double watch_fastest_ball(const Engine3d& engine, Eigen::Index& index) {
+  const Balls3d& b = engine.balls();
+  const Eigen::ArrayXd speed2 = b.vx.square() + b.vy.square() + b.vz.square();
+  return std::sqrt(speed2.maxCoeff(&index));
+}
+
+template RunOutcome run_mill<Engine3d>(Engine3d&, const RunSchedule&, RunState&,
+                                       const RunControlOf<Engine3d>&);
+
+} // namespace millsim
