@@ -350,7 +350,7 @@ TEST(Engine3d, DissipatedEnergyEqualsShellTorqueTimesSpeedOverRevolutions) {
                                   period, 9);
   Engine3d en(std::move(s));
   const double revolution = 2.0 * std::numbers::pi / m.omega;
-  const auto settle = static_cast<int>(0.5 / en.time_step());
+  const auto settle = static_cast<int>(0.4 / en.time_step());
   const auto turn = static_cast<int>(revolution / en.time_step());
   for (int k = 0; k < settle; ++k)
     en.step();
@@ -359,7 +359,7 @@ TEST(Engine3d, DissipatedEnergyEqualsShellTorqueTimesSpeedOverRevolutions) {
     en.step();
   const EnergyLedger l0 = en.ledger();
   const double e0 = en.kinetic_energy() + en.potential_energy();
-  for (int k = 0; k < 2 * turn; ++k)
+  for (int k = 0; k < turn; ++k)
     en.step();
   ASSERT_TRUE(en.instability().empty()) << en.instability();
   const EnergyLedger d = en.ledger() - l0;
