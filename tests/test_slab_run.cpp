@@ -60,6 +60,13 @@ TEST(SlabScene, ModelKeysAreReadAndCheckedWithTheirPlaces) {
   EXPECT_NE(negative.find("model.slab_thickness"), std::string::npos) << negative;
 }
 
+TEST(SlabScene, ALawWithout3dContactsIsRefusedNamingTheKey) {
+  const std::string e = error_of({"plugins.paths=[\"" MILLSIM_LAW_TEST_PLUGIN_DIR "\"]",
+                                  "contact.law=\"walton_braun_stiffnesses\""});
+  EXPECT_NE(e.find("contact.law"), std::string::npos) << e;
+  EXPECT_NE(e.find("has no 3D contacts"), std::string::npos) << e;
+}
+
 TEST(SlabScene, SphereCountFillsTheBedsSolidVolumeAndPowerScalesByLength) {
   const SceneSpec s = load_scene(small_slab, {});
   const MillModel m = build_mill(s);
