@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/engine.hpp"
+#include "core3d/engine_3d.hpp"
 #include "core/run_schedule.hpp"
 
 #include <array>
@@ -37,24 +38,33 @@ struct RunProgress {
 // A look at the engine's state at chosen simulated times (e.g. pictures): `call` runs after
 // the first step at or after `first` [s] and returns the time it wants next (infinity: no
 // more). Unused, it costs one comparison per step.
-struct TimedHook {
+template <class E> struct TimedHookOf {
   double first = std::numeric_limits<double>::infinity();
-  std::function<double(const Engine&)> call;
+  std::function<double(const E&)> call;
 };
+using TimedHook = TimedHookOf<Engine>;
 
-struct RunControl {
+template <class E> struct RunControlOf {
   std::function<void(const RunProgress&)> progress;        // every few thousand steps
   std::function<void(const RevolutionRecord&)> revolution; // at the end of each revolution
   std::function<void(const RunState&)> revolution_state;   // after `revolution`, for checkpoints
   std::function<bool()> should_stop; // asked after every step; true stops the run there
-  TimedHook timed;
+  TimedHookOf<E> timed;
 };
+using RunControl = RunControlOf<Engine>;
 
 enum class RunOutcome { finished, stopped };
 
 // Runs the schedule from wherever `engine` and `state` stand (a fresh engine and an empty
-// state start at the beginning). Throws InstabilityError when the state blows up.
-RunOutcome run_mill(Engine& engine, const RunSchedule& schedule, RunState& state,
-                    const RunControl& control);
+// state start at the beginning). Throws InstabilityError when the state blows up. One
+// protocol for both engines (mill_run_loop.hpp), instantiated for Engine (mill_run.cpp) and
+// Engine3d (mill_run_3d.cpp).
+template <class E>
+RunOutcome run_mill(E& engine, const RunSchedule& schedule, RunState& state,
+                    const RunControlOf<E>& control);
+extern template RunOutcome run_mill<Engine>(Engine&, const RunSchedule&, RunState&,
+                                            const RunControlOf<Engine>&);
+extern template RunOutcome run_mill<Engine3d>(Engine3d&, const RunSchedule&, RunState&,
+                                              const RunControlOf<Engine3d>&);
 
 } // namespace millsim

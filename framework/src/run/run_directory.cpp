@@ -59,6 +59,8 @@ void RunDirectory::attach(SimulationHooks& hooks, int checkpoint_every) {
 toml::table RunDirectory::finish(const SimulationResult& result) {
   toml::table summary = summary_table(scene_, model_, result.power, result.timing);
   summary.insert("complete", result.complete);
+  if (result.settled_bed)
+    summary.insert("settled_bed", settled_bed_table(*result.settled_bed, model_, scene_));
   if (observers_) {
     observers_->write_results();
     summary.insert("observers", observers_->summary());

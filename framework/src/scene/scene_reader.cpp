@@ -30,9 +30,9 @@ constexpr double max_density = 1e5;          // [kg/m^3]
 constexpr double min_ball_diameter = 1e-5;   // [m]
 // [uncertain] and [validation] are read by millsim predict and validate (the uncertainty
 // room): every other command runs the nominal scene.
-const std::vector<std::string> known_tables = {"mill",   "liner",     "charge",    "contact",
-                                               "run",    "plugins",   "output",    "uncertain",
-                                               "validation"};
+const std::vector<std::string> known_tables = {"mill",    "liner",     "charge",     "contact",
+                                               "run",     "plugins",   "output",     "uncertain",
+                                               "validation", "model"};
 
 const toml::table* sub_table(const toml::table& scene, std::string_view name,
                              const std::string& source) {
@@ -324,6 +324,25 @@ void read_mill(SceneTables& t) {
   mill.reject_unknown();
 }
 
+// [model] goes into the resolved scene only when given, so that a 2D scene resolves (and
+// identifies its checkpoints) as before.
+void read_model(SceneTables& t) {
+  const toml::table* model_in = sub_table(t.scene, "model", t.source);
+  if (model_in == nullptr) return;
+  SceneSpec& s = t.s;
+  TableReader model = t.reader("model");
+  s.model = model.text("kind", "slice_2d", {"slice_2d", "slab_3d"}) == "slab_3d"
+                ? ModelKind::slab_3d
+                : ModelKind::slice_2d;
+  if (s.model == ModelKind::slab_3d)
+    s.slab_thickness =
+        model.number("slab_thickness", std::nullopt, {0.0, max_mill_length, true, false}, "m");
+  else if (model.has("slab_thickness"))
+    throw SceneError(model.place("slab_thickness"), "model.slab_thickness",
+                     "only a slab has a thickness: set model.kind = \"slab_3d\" or drop the key");
+  model.reject_unknown();
+}
+
 void read_liner(SceneTables& t, const fs::path& base_dir, PluginRegistry& registry) {
   SceneSpec& s = t.s;
   TableReader liner = t.reader("liner");
@@ -408,6 +427,7 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
                                      t.section("plugins"), s.places);
   PluginRegistry registry(PluginRegistry::standard_search_path(s.plugin_paths));
   read_mill(t);
+  read_model(t);
   read_liner(t, base_dir, registry);
   read_charge(t);
   read_contact(t, registry);
