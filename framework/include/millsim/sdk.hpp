@@ -60,8 +60,9 @@ inline constexpr double unbounded = std::numeric_limits<double>::infinity();
 #endif
 
 // The 3D batch loop with the law's force_3d and its helpers inlined into it, so that the
-// loop keeps its restrict arrays and can be vectorised (GCC left them out of line).
-#if defined(__GNUC__)
+// loop keeps its restrict arrays and can be vectorised (GCC left them out of line). GCC
+// only: clang refuses flatten beside target_clones.
+#if defined(__GNUC__) && !defined(__clang__)
 #define MILLSIM_SDK_FLATTEN __attribute__((flatten))
 #else
 #define MILLSIM_SDK_FLATTEN
