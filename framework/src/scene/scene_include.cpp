@@ -24,7 +24,8 @@ void merge_table(toml::table& into, toml::table& from, const std::string& prefix
     toml::node* existing = into.get(key.str());
     if (existing == nullptr) {
       // Moved, not copied: the node keeps its source region, so errors name the fragment.
-      value.visit([&](auto&& node) { into.insert(key, std::move(node)); });
+      const toml::key& fragment_key = key; // a lambda may not capture a structured binding
+      value.visit([&](auto&& node) { into.insert(fragment_key, std::move(node)); });
       continue;
     }
     if (existing->is_table() && value.is_table()) {
