@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -179,7 +180,12 @@ LinerProfile parse_liner_profile(std::string_view text, const std::filesystem::p
                      fmt::format("the outline crosses itself: the piece from this line meets the "
                                  "piece from line {}",
                                  profile.lines[crossing->first]));
-  const double area = Liner(profile.outline, 0.1 * shell_radius).enclosed_area();
+  double area = 0.0;
+  try {
+    area = Liner(profile.outline, 0.1 * shell_radius).enclosed_area();
+  } catch (const std::invalid_argument& e) { // e.g. two points so close that a piece vanishes
+    throw SceneError(place(0), key, std::string("the outline is no liner: ") + e.what());
+  }
   if (!(area > 0.0))
     throw SceneError(place(0), key,
                      "the outline runs clockwise; list its points counter-clockwise round the "
