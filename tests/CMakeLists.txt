@@ -23,6 +23,7 @@ add_executable(millsim_tests
   test_scene.cpp
   test_scene_include.cpp
   test_mser.cpp
+  test_warm_up.cpp
   test_scene_pairs.cpp
   test_mill.cpp
   test_target_ci.cpp

@@ -261,7 +261,7 @@ MillOutcome run_small_mill(const std::vector<std::string>& overrides) {
       ++samples;
     }
   }
-  return {power_figures(state.revolutions), sum / samples};
+  return {power_figures(state.revolutions, WarmUp::fixed), sum / samples};
 }
 
 TEST(ExtremeCases, StandingMillDrawsNoPowerCentrifugingMillLess) {

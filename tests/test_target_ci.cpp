@@ -26,7 +26,7 @@ TEST(TargetCi, RunStopsAtTheFirstRevolutionWithinTheTarget) {
   auto relative_ci = [&](size_t n) {
     const std::vector<RevolutionRecord> first(full.revolutions.begin(),
                                               full.revolutions.begin() + n);
-    const MeanEstimate m = power_figures(first).dissipation;
+    const MeanEstimate m = power_figures(first, WarmUp::fixed).dissipation;
     return m.ci95 / std::abs(m.mean);
   };
   const double target = relative_ci(4) * (1.0 + 1e-9);

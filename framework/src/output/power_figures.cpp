@@ -21,12 +21,24 @@ double PowerFigures::estimate_gap() const {
   return std::abs(dissipation.mean - torque.mean) / std::abs(torque.mean);
 }
 
-PowerFigures power_figures(const std::vector<RevolutionRecord>& revolutions) {
+namespace {
+
+std::vector<double> part_dissipation(const std::vector<RevolutionRecord>& counted) {
+  std::vector<double> power;
+  for (const auto& r : counted)
+    for (const RevolutionPart& part : r.parts)
+      power.push_back(part.dissipated / part.duration);
+  return power;
+}
+
+} // namespace
+
+PowerFigures power_figures(const std::vector<RevolutionRecord>& revolutions, WarmUp rule) {
   PowerFigures f;
+  const std::vector<RevolutionRecord> counted = counted_revolutions(revolutions, rule);
   std::vector<double> dissipation, torque;
   int measured = 0;
-  for (const auto& r : revolutions) {
-    if (!r.measured) continue;
+  for (const auto& r : counted) {
     ++measured;
     const RevolutionPower p = revolution_power(r);
     for (const RevolutionPart& part : r.parts) {
@@ -45,6 +57,12 @@ PowerFigures power_figures(const std::vector<RevolutionRecord>& revolutions) {
     v /= std::max(measured, 1);
   f.dissipation = estimate_mean_overlapping(dissipation, parts_per_revolution);
   f.torque = estimate_mean_overlapping(torque, parts_per_revolution);
+  f.mser = mser_warm_up(revolutions);
+  f.dissipation_after_mser =
+      rule == WarmUp::mser ? f.dissipation
+                           : estimate_mean_overlapping(
+                                 part_dissipation(counted_revolutions(revolutions, WarmUp::mser)),
+                                 parts_per_revolution);
   return f;
 }
 

@@ -30,6 +30,37 @@ toml::table restitution_summary(const std::vector<PairRestitution>& pairs) {
   return t;
 }
 
+namespace {
+
+// summary.json's `warm_up`: the rule that counted the revolutions and what MSER finds.
+toml::table warm_up_table(const SceneSpec& scene, const PowerFigures& power, double kw) {
+  toml::table t{
+      {"rule", scene.warm_up == WarmUp::mser ? "mser" : "fixed"},
+      {"settle_revolutions", scene.settle_revolutions},
+      {"mser_parts", power.mser.parts},
+      {"mser_revolutions", power.mser.revolutions},
+      {"counted_revolutions", power.dissipation.batches},
+      {"how", "MSER (White 1997) on the dissipated power of the measured revolutions' eighths; "
+              "the parts it discards are rounded up to whole revolutions"},
+  };
+  if (power.dissipation_after_mser.batches > 0) {
+    t.insert("power_kw_after_mser", power.dissipation_after_mser.mean * kw);
+    t.insert("power_kw_after_mser_ci95", power.dissipation_after_mser.ci95 * kw);
+  }
+  return t;
+}
+
+// A fixed warm-up looks too short when MSER discards whole revolutions and the power
+// without them lies outside the interval of the power with them.
+bool warm_up_looks_short(const SceneSpec& scene, const PowerFigures& power) {
+  return scene.warm_up == WarmUp::fixed && power.mser.revolutions > 0 &&
+         power.dissipation_after_mser.batches > 0 &&
+         std::abs(power.dissipation_after_mser.mean - power.dissipation.mean) >
+             power.dissipation.ci95;
+}
+
+} // namespace
+
 toml::table summary_table(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,
                           const RunTiming& timing) {
   const double kw = mill_kw_per_slice_w(model.mass_scale);
@@ -55,8 +86,12 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
       {"inertia",
        scene.charge.inertia == Inertia::disc ? "disc: m r^2 / 2" : "sphere: 2 m r^2 / 5"},
       {"critical_speed", "42.3 / sqrt(D) rev/min"},
-      {"settling", "mill standing for run.settle_time, then turning at full speed; "
-                   "run.settle_revolutions discarded"},
+      {"settling", scene.warm_up == WarmUp::mser
+                       ? "mill standing for run.settle_time, then turning at full speed; "
+                         "run.settle_revolutions discarded, then the revolutions MSER finds "
+                         "still warming up (warm_up)"
+                       : "mill standing for run.settle_time, then turning at full speed; "
+                         "run.settle_revolutions discarded"},
   };
 
   toml::table summary{
@@ -72,6 +107,7 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
       {"slice_power_by_pair_w", std::move(by_class)},
       {"slice_power_by_mode_w", std::move(by_mode)},
       {"revolutions_measured", power.dissipation.batches},
+      {"warm_up", warm_up_table(scene, power, kw)},
       {"mill_diameter_m", scene.mill_diameter},
       {"mill_length_m", scene.mill_length},
       {"mill_rpm", scene.mill_rpm},
@@ -181,6 +217,15 @@ std::string summary_text(const SceneSpec& scene, const MillModel& model, const P
       power.dissipation.mean, 100.0 * power.by_class[ball_ball] / power.dissipation.mean,
       100.0 * power.by_class[ball_shell] / power.dissipation.mean,
       100.0 * power.by_class[ball_lifter] / power.dissipation.mean);
+  if (scene.warm_up == WarmUp::mser && power.mser.revolutions > 0)
+    out += fmt::format("  warm-up: MSER discarded {} more revolution(s) after run.settle_revolutions\n",
+                       power.mser.revolutions);
+  if (warm_up_looks_short(scene, power))
+    out += fmt::format(
+        "  warning: the warm-up looks too short: MSER finds {} measured revolution(s) still "
+        "warming up, and without them the power is {:.4f} kW (raise run.settle_revolutions "
+        "or set run.warm_up = \"mser\")\n",
+        power.mser.revolutions, power.dissipation_after_mser.mean * kw);
   out += empirical_text(empirical_power(scene));
   out += fmt::format("  slice mass {:.3f} kg, mill charge {:.1f} kg (x {:.1f})\n", model.slice_mass,
                      model.mill_mass, model.mass_scale);

@@ -55,7 +55,7 @@ StepRun run_at(const SceneSpec& scene, const MillModel& model) {
   StepRun run{scene.time_step, {}};
   const double kw = mill_kw_per_slice_w(model.mass_scale);
   for (const int n : prefix_lengths(static_cast<int>(measured.size()))) {
-    const PowerFigures p = power_figures({measured.begin(), measured.begin() + n});
+    const PowerFigures p = power_figures({measured.begin(), measured.begin() + n}, model.schedule.warm_up);
     run.prefixes.push_back({n, p.dissipation.mean * kw, p.dissipation.ci95 * kw,
                             wall[static_cast<size_t>(n - 1)]});
   }

@@ -22,16 +22,15 @@ template <class E> void check(E& engine, const EnergyWatchOf<E>& energy) {
   if (std::string why = energy.violation(engine); !why.empty()) throw InstabilityError(why);
 }
 
-// Whether the measured revolutions pin the power (dissipation) down to the schedule's
-// target: at least target_ci_min_revolutions of them and a 95 % half-width no wider than
-// target_ci of the mean.
+// Whether the counted revolutions (counted_revolutions()) pin the power (dissipation) down
+// to the schedule's target: at least target_ci_min_revolutions of them and a 95 % half-width
+// no wider than target_ci of the mean.
 inline bool power_precise_enough(const RunSchedule& s, const std::vector<RevolutionRecord>& done) {
   if (s.target_ci <= 0.0) return false;
   std::vector<double> power;
-  for (const auto& r : done)
-    if (r.measured)
-      for (const RevolutionPart& p : r.parts)
-        power.push_back(p.dissipated / p.duration);
+  for (const auto& r : counted_revolutions(done, s.warm_up))
+    for (const RevolutionPart& p : r.parts)
+      power.push_back(p.dissipated / p.duration);
   if (power.size() < static_cast<size_t>(target_ci_min_revolutions * parts_per_revolution))
     return false;
   const MeanEstimate m = estimate_mean_overlapping(power, parts_per_revolution);

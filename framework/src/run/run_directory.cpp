@@ -35,7 +35,7 @@ RunDirectory::RunDirectory(std::filesystem::path dir, const SceneSpec& scene,
 void RunDirectory::record(const RevolutionRecord& r) {
   so_far_.push_back(r);
   csv_.add(r);
-  running_kw_ = power_figures(so_far_).dissipation.mean * mill_kw_per_slice_w(model_.mass_scale);
+  running_kw_ = power_figures(so_far_, model_.schedule.warm_up).dissipation.mean * mill_kw_per_slice_w(model_.mass_scale);
 }
 
 void RunDirectory::attach(SimulationHooks& hooks, int checkpoint_every) {

@@ -50,7 +50,7 @@ SimulationResult simulate(const SceneSpec& scene, const MillModel& model,
 
   SimulationResult result;
   result.revolutions = state.revolutions;
-  result.power = power_figures(result.revolutions);
+  result.power = power_figures(result.revolutions, model.schedule.warm_up);
   result.timing = {engine.steps(), engine.time(), wall()};
   result.complete = outcome == RunOutcome::finished;
   return result;

@@ -32,7 +32,7 @@ SimulationResult simulate_slab(const SceneSpec& scene, const MillModel& model,
 
   SimulationResult result;
   result.revolutions = state.revolutions;
-  result.power = power_figures(result.revolutions);
+  result.power = power_figures(result.revolutions, model.schedule.warm_up);
   result.timing = {engine.steps(), engine.time(),
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
   result.complete = outcome == RunOutcome::finished;

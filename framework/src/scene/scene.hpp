@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/charge.hpp"
+#include "core/run_schedule.hpp"
 #include "plugins/plugin_registry.hpp"
 #include "scene/liner_profile.hpp"
 #include "scene/scene_error.hpp"
@@ -67,6 +68,7 @@ struct SceneSpec {
   int revolutions;        // measured
   int settle_revolutions; // turning, discarded
   double target_ci;       // stop early at this relative 95 % half-width of the power; 0: off
+  WarmUp warm_up;         // run.warm_up: "fixed" or "mser"
   double settle_time;     // mill standing [s]
   uint64_t seed;
   OutputOptions output;

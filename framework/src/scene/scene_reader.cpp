@@ -407,6 +407,11 @@ void read_run(SceneTables& t) {
   s.revolutions = static_cast<int>(run.integer("revolutions", 10, {2, 1e6}));
   s.settle_revolutions = static_cast<int>(run.integer("settle_revolutions", 2, {0, 1e6}));
   s.target_ci = run.number("target_ci", 0.0, {0.0, 1.0, false, true}, "1");
+  // Resolved only where given, so that the scenes (and sweep case ids) of before the key
+  // are unchanged.
+  s.warm_up = run.has("warm_up") && run.text("warm_up", std::nullopt, {"fixed", "mser"}) == "mser"
+                  ? WarmUp::mser
+                  : WarmUp::fixed;
   // Default: three times the free-fall time across the mill, long enough for the randomly
   // placed balls to come to rest before the mill starts turning.
   const double settle_default = 3.0 * std::sqrt(2.0 * s.mill_diameter / standard_gravity);

@@ -21,6 +21,11 @@ namespace millsim {
 
 namespace {
 
+RunSchedule run_schedule(const SceneSpec& scene) {
+  return {scene.settle_time, scene.settle_revolutions, scene.revolutions,
+          2.0 * std::numbers::pi * scene.mill_rpm / 60.0, scene.target_ci, scene.warm_up};
+}
+
 // The model of one pair class, prepared with the values handed to its law.
 std::shared_ptr<const ContactModel> make_model(const SceneSpec& scene, ImpactPair pair,
                                                const std::vector<PairRestitution>& restitution) {
@@ -179,8 +184,7 @@ void build_slab(const SceneSpec& scene, const std::vector<int>& counts, double f
   model.mass_scale = scene.mill_length / scene.slab_thickness;
   model.mill_mass = model.slice_mass * model.mass_scale;
   model.setup_3d = std::move(s);
-  model.schedule = {scene.settle_time, scene.settle_revolutions, scene.revolutions,
-                    2.0 * std::numbers::pi * scene.mill_rpm / 60.0, scene.target_ci};
+  model.schedule = run_schedule(scene);
 }
 
 // The balls the run holds: the slab's spheres, or the slice's discs (unrounded).
@@ -307,8 +311,7 @@ MillModel build_mill(const SceneSpec& requested, MillContacts contacts) {
                      fmt::format("the mill's charge of {:.3g} kg against the slice's {:.3g} kg "
                                  "gives no finite scale to the whole mill",
                                  model.mill_mass, model.slice_mass));
-  model.schedule = {scene.settle_time, scene.settle_revolutions, scene.revolutions,
-                    2.0 * std::numbers::pi * scene.mill_rpm / 60.0, scene.target_ci};
+  model.schedule = run_schedule(scene);
   return model;
 }
 
