@@ -30,6 +30,7 @@ add_executable(millsim_tests
   test_cli.cpp
   test_formulas.cpp
   test_study.cpp
+  test_example_studies.cpp
   test_sweep.cpp
   test_observers.cpp
   test_power_fit.cpp
