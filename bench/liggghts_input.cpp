@@ -7,6 +7,8 @@
 // Usage: millsim_liggghts_input OUT_DIR STEPS [ARC_PIECES] [scene.toml]
 // Prints "millsim_us_per_step_standing X" and "millsim_us_per_step_turning X" and the total
 // ball mass LIGGGHTS must report.
+#include "liggghts_files.hpp"
+
 #include "core/engine.hpp"
 #include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
@@ -14,7 +16,6 @@
 #include <fmt/core.h>
 #include <fmt/os.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -23,68 +24,7 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-struct Point {
-  double x, y;
-};
-
-// The outline as a polygon: segments as they are, arcs cut into `pieces` equal chords.
-std::vector<Point> polygon_of(const std::vector<millsim_primitive>& outline, int pieces) {
-  std::vector<Point> out;
-  for (const auto& p : outline) {
-    if (p.type == MILLSIM_SEGMENT) {
-      out.push_back({p.x0, p.y0});
-      continue;
-    }
-    const double a0 = std::atan2(p.y0 - p.cy, p.x0 - p.cx);
-    const double a1 = std::atan2(p.y1 - p.cy, p.x1 - p.cx);
-    double sweep = p.type == MILLSIM_ARC ? a1 - a0 : a0 - a1;
-    while (sweep <= 0.0)
-      sweep += 2.0 * std::numbers::pi;
-    const double sign = p.type == MILLSIM_ARC ? 1.0 : -1.0;
-    const double rho = std::hypot(p.x0 - p.cx, p.y0 - p.cy);
-    for (int k = 0; k < pieces; ++k) {
-      const double a = a0 + sign * sweep * k / pieces;
-      out.push_back({p.cx + rho * std::cos(a), p.cy + rho * std::sin(a)});
-    }
-  }
-  return out;
-}
-
-// Each polygon edge becomes a rectangle of two triangles from z = -h to z = +h.
-int write_stl(const std::filesystem::path& file, const std::vector<Point>& poly, double h) {
-  auto out = fmt::output_file(file.string());
-  out.print("solid shell\n");
-  int triangles = 0;
-  auto facet = [&](Point a, double za, Point b, double zb, Point c, double zc) {
-    out.print("facet normal 0 0 0\nouter loop\n");
-    out.print("vertex {:.9e} {:.9e} {:.9e}\n", a.x, a.y, za);
-    out.print("vertex {:.9e} {:.9e} {:.9e}\n", b.x, b.y, zb);
-    out.print("vertex {:.9e} {:.9e} {:.9e}\n", c.x, c.y, zc);
-    out.print("endloop\nendfacet\n");
-    ++triangles;
-  };
-  for (size_t k = 0; k < poly.size(); ++k) {
-    const Point a = poly[k];
-    const Point b = poly[(k + 1) % poly.size()];
-    facet(a, -h, b, -h, b, h);
-    facet(a, -h, b, h, a, h);
-  }
-  out.print("endsolid shell\n");
-  return triangles;
-}
-
-// Wall time per step, as LIGGGHTS's loop time [s].
-double seconds_per_step(millsim::Engine& engine, long steps) {
-  const auto start = std::chrono::steady_clock::now();
-  for (long k = 0; k < steps; ++k)
-    engine.step();
-  const std::chrono::duration<double> d = std::chrono::steady_clock::now() - start;
-  return d.count() / static_cast<double>(steps);
-}
-
-} // namespace
+using namespace millsim_bench;
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -144,26 +84,10 @@ int main(int argc, char** argv) {
       data.print("{} {:.9e} {:.9e} 0 0 0 {:.9e}\n", i + 1, b.vx[i], b.vy[i], b.omega[i]);
   }
   const int triangles =
-      write_stl(dir / "shell.stl", polygon_of(settled.liner()->primitives(), pieces), h);
+      write_stl(dir / "shell.stl", polygon_of(settled.liner()->primitives(), pieces), -h, h);
 
   // Linear law constants: k_n, k_t, restitution, friction (rolling resistance must be off).
   const auto& v = scene.contact.values;
-  const double log_e = std::log(v[2]);
-  const double zeta = -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
-  auto matrix = [&](const char* name, auto value) {
-    std::string line = fmt::format("fix m_{} all property/global {} peratomtypepair {}", name,
-                                   name, wall_type);
-    for (int i = 1; i <= wall_type; ++i)
-      for (int j = 1; j <= wall_type; ++j)
-        line.append(fmt::format(" {:.9e}", value(i, j)));
-    return line;
-  };
-  // Effective mass of a type pair; the liner is infinitely heavy.
-  auto m_eff = [&](int i, int j) {
-    if (i == wall_type) return mass_of_type[j];
-    if (j == wall_type) return mass_of_type[i];
-    return mass_of_type[i] * mass_of_type[j] / (mass_of_type[i] + mass_of_type[j]);
-  };
   const double period = 2.0 * std::numbers::pi / model.schedule.mill_omega;
   {
     auto in = fmt::output_file((dir / "in.mill").string());
@@ -173,17 +97,7 @@ int main(int argc, char** argv) {
     in.print("read_data balls.data\n");
     // Skin as millsim's: 0.2 of the smallest radius.
     in.print("neighbor {:.9e} bin\nneigh_modify delay 0\n", 0.2 * b.radius.minCoeff());
-    in.print("{}\n", matrix("kn", [&](int, int) { return v[0]; }));
-    in.print("{}\n", matrix("kt", [&](int, int) { return v[1]; }));
-    in.print("{}\n", matrix("gamman_abs", [&](int i, int j) {
-               return 2.0 * zeta * std::sqrt(v[0] * m_eff(i, j));
-             }));
-    in.print("{}\n", matrix("gammat_abs", [&](int i, int j) {
-               return 2.0 * zeta * std::sqrt(v[1] * m_eff(i, j));
-             }));
-    in.print("{}\n", matrix("coefficientFriction", [&](int, int) { return v[3]; }));
-    in.print("pair_style gran model hooke/stiffness tangential history absolute_damping on\n"
-             "pair_coeff * *\n");
+    in.print("{}", hooke_contact_lines(v, mass_of_type, wall_type));
     in.print("timestep {:.9e}\n", scene.time_step);
     in.print("fix gravi all gravity 9.81 vector 0.0 -1.0 0.0\n");
     in.print("fix cad all mesh/surface file shell.stl type {}\n", wall_type);
