@@ -43,7 +43,7 @@ endfunction()
 # The plugin host: finds, checks and loads contact laws and liner geometries.
 millsim_room(plugins
   SOURCES src/plugins/plugin_registry.cpp src/plugins/elf_symbols.cpp src/plugins/contact_model.cpp
-          src/plugins/geometry_outline.cpp
+          src/plugins/geometry_outline.cpp src/plugins/in_process_law.cpp
   PUBLIC millsim::plugin_api
   PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS})
 

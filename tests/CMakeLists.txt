@@ -97,6 +97,12 @@ if(MILLSIM_WITH_PYTHON)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_installed.sh ${MILLSIM_PYTHON_EXECUTABLE}
                    ${PROJECT_BINARY_DIR} ${MILLSIM_PYTHON_INSTALL_DIR})
   set_tests_properties(python.installed PROPERTIES TIMEOUT 300)
+  # Contact laws written in NumPy against the C++ plugins (framework/python/contact_law_binding.cpp).
+  add_test(NAME python.contact_law
+           COMMAND ${MILLSIM_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_contact_law.py
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.contact_law PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
   # The notebooks of examples/notebooks/ executed (Debian python3-nbconvert, python3-ipykernel,
   # python3-matplotlib); any error in a cell fails the test.
   file(GLOB notebooks ${PROJECT_SOURCE_DIR}/examples/notebooks/*.ipynb)
@@ -112,4 +118,7 @@ else()
   add_test(NAME python.module
            COMMAND sh -c "echo 'skipped: configured without the Python module (MILLSIM_WITH_PYTHON is OFF: no pybind11; Debian: pybind11-dev)'; exit 77")
   set_tests_properties(python.module PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME python.contact_law
+           COMMAND sh -c "echo 'skipped: configured without the Python module (MILLSIM_WITH_PYTHON is OFF: no pybind11; Debian: pybind11-dev)'; exit 77")
+  set_tests_properties(python.contact_law PROPERTIES SKIP_RETURN_CODE 77)
 endif()

@@ -33,11 +33,13 @@ endif()
 set(MILLSIM_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "")
 set(MILLSIM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/millsim)
 pybind11_add_module(millsim_python MODULE NO_EXTRAS
-  module.cpp errors.cpp python_toml.cpp scene_binding.cpp run_binding.cpp sweep_binding.cpp)
+  module.cpp errors.cpp python_toml.cpp scene_binding.cpp run_binding.cpp sweep_binding.cpp
+  contact_law_binding.cpp)
 set_target_properties(millsim_python PROPERTIES OUTPUT_NAME _millsim
                       LIBRARY_OUTPUT_DIRECTORY ${MILLSIM_PYTHON_DIR})
 target_link_libraries(millsim_python PRIVATE millsim_study millsim_run millsim_output millsim_setup
-                      millsim_scene millsim_core millsim_plugins millsim_warnings)
+                      millsim_conformance millsim_calibrate millsim_scene millsim_core
+                      millsim_plugins millsim_warnings)
 add_dependencies(millsim_python millsim_plugin_modules)
 
 # Where the package finds the plugins: relative to its own folder, in the build tree and
@@ -53,7 +55,8 @@ configure_file(millsim/_paths.py.in ${MILLSIM_PYTHON_DIR}/_paths.py @ONLY)
 set(MILLSIM_PLUGIN_DIR_FROM_PACKAGE ${installed_plugins})
 configure_file(millsim/_paths.py.in ${CMAKE_CURRENT_BINARY_DIR}/installed/_paths.py @ONLY)
 configure_file(millsim/__init__.py ${MILLSIM_PYTHON_DIR}/__init__.py COPYONLY)
+configure_file(millsim/contact_law.py ${MILLSIM_PYTHON_DIR}/contact_law.py COPYONLY)
 
 install(TARGETS millsim_python LIBRARY DESTINATION ${MILLSIM_PYTHON_INSTALL_DIR}/millsim)
-install(FILES millsim/__init__.py ${CMAKE_CURRENT_BINARY_DIR}/installed/_paths.py
+install(FILES millsim/__init__.py millsim/contact_law.py ${CMAKE_CURRENT_BINARY_DIR}/installed/_paths.py
         DESTINATION ${MILLSIM_PYTHON_INSTALL_DIR}/millsim)

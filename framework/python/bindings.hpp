@@ -33,5 +33,28 @@ void bind_errors(pybind11::module_& m);
 void bind_scene(pybind11::module_& m);
 void bind_run(pybind11::module_& m);
 void bind_sweep(pybind11::module_& m);
+void bind_contact_laws(pybind11::module_& m);
+
+// A Python exception that a Python contact law raised (contact_law_binding.cpp) is kept
+// while the engine runs; these forget it, and raise it (with its traceback) if there is one.
+void clear_law_error();
+void raise_law_error();
+
+// Calls f() (with the GIL held) and raises the exception a Python contact law raised meanwhile
+// in place of whatever f() ended with (a law that raised writes NaN, which stops a run as a
+// blow-up).
+template <class F> auto with_python_laws(F&& f) -> decltype(f()) {
+  clear_law_error();
+  try {
+    auto result = f();
+    raise_law_error();
+    return result;
+  } catch (pybind11::error_already_set&) {
+    throw; // already the law's own exception, or another Python error
+  } catch (...) {
+    raise_law_error();
+    throw;
+  }
+}
 
 } // namespace millsim::python

@@ -12,6 +12,7 @@ PYBIND11_MODULE(_millsim, m) {
   millsim::python::bind_scene(m);
   millsim::python::bind_run(m);
   millsim::python::bind_sweep(m);
+  millsim::python::bind_contact_laws(m);
   m.def(
       "_set_plugin_directory",
       [](const std::string& dir) { millsim::PluginRegistry::set_host_plugin_directory(dir); },

@@ -150,7 +150,13 @@ py::dict run(const Scene& scene, const std::optional<fs::path>& output, const py
 } // namespace
 
 void bind_run(py::module_& m) {
-  m.def("_run", &run, py::arg("scene"), py::arg("output"), py::arg("progress"), py::arg("resume"),
+  m.def(
+      "_run",
+      [](const Scene& scene, const std::optional<fs::path>& output, const py::object& progress,
+         bool resume, int checkpoint_every) {
+        return with_python_laws([&] { return run(scene, output, progress, resume, checkpoint_every); });
+      },
+      py::arg("scene"), py::arg("output"), py::arg("progress"), py::arg("resume"),
         py::arg("checkpoint_every"),
         "Runs a scene as `millsim run` does; millsim.run wraps the result");
 }

@@ -38,7 +38,12 @@ long sweep(const fs::path& study_file, const fs::path& output, int jobs) {
 } // namespace
 
 void bind_sweep(py::module_& m) {
-  m.def("_sweep", &sweep, py::arg("study"), py::arg("output"), py::arg("jobs"),
+  m.def(
+      "_sweep",
+      [](const fs::path& study, const fs::path& output, int jobs) {
+        return with_python_laws([&] { return sweep(study, output, jobs); });
+      },
+      py::arg("study"), py::arg("output"), py::arg("jobs"),
         "Runs a study as `millsim sweep` does; millsim.sweep reads its results.csv");
 }
 

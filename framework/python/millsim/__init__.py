@@ -9,19 +9,25 @@
     result.state.position                        # (n, 2) [m], at the end of the run
 
 Units are SI, as in the scene keys and power.csv (column names end in their unit).
+Contact laws in NumPy: millsim.register_contact_law (millsim/contact_law.py).
 """
 import os as _os
 
 import numpy as _np
 
 from . import _millsim, _paths
-from ._millsim import CheckpointError, InstabilityError, Scene, SceneError, plugin_search_path
+from ._millsim import (CheckpointError, ContactBatch, InstabilityError, Scene, SceneError,
+                       plugin_search_path)
+from .contact_law import (History, Parameter, calibrate_contact, contact_laws, plugin_test,
+                          register_contact_law, unregister_contact_law)
 
 _millsim._set_plugin_directory(
     _os.path.normpath(_os.path.join(_os.path.dirname(__file__), _paths.PLUGIN_DIR_FROM_PACKAGE)))
 
 __all__ = ["Scene", "SceneError", "CheckpointError", "InstabilityError", "RunResult", "BallState",
-           "run", "sweep", "plugin_search_path"]
+           "run", "sweep", "plugin_search_path", "ContactBatch", "Parameter", "History",
+           "register_contact_law", "unregister_contact_law", "contact_laws", "plugin_test",
+           "calibrate_contact"]
 
 
 class BallState:

@@ -1,5 +1,7 @@
 #include "plugins/contact_model.hpp"
 
+#include "plugins/in_process_law.hpp"
+
 #include <array>
 #include <cmath>
 
@@ -71,6 +73,11 @@ void ContactModel::turn_history_3d(const double* normal, double* row) const {
 
 void require_contact_law_3d(const Plugin& law) {
   if (law.contact_law_3d() != nullptr) return;
+  if (is_in_process(law))
+    throw PluginError("contact law '" + std::string(law.name()) + "' (" + law.path().string() +
+                      ") is an in-process law, and in-process laws run 2D scenes only "
+                      "(model.kind = \"slice_2d\"); for a 3D scene write it as a C++ plugin "
+                      "with force_3d, see docs/python-contact-laws.md");
   const auto& m = law.manifest();
   const std::string abi = std::to_string(m.abi_major) + "." + std::to_string(m.abi_minor);
   std::string why = "contact law '" + std::string(law.name()) + "' (ABI " + abi + ", " +

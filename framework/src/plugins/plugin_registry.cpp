@@ -1,6 +1,7 @@
 #include "plugins/plugin_registry.hpp"
 
 #include "plugins/elf_symbols.hpp"
+#include "plugins/in_process_law.hpp"
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
@@ -276,6 +277,7 @@ PluginHandle PluginRegistry::open(const fs::path& file) {
 }
 
 PluginHandle PluginRegistry::find(std::string_view name) {
+  if (PluginHandle law = find_in_process_law(name)) return law; // before any directory
   for (const auto& dir : search_path_) {
     const fs::path file = dir / (std::string(name) + plugin_suffix);
     std::error_code ec;
@@ -325,6 +327,10 @@ std::vector<PluginHandle> PluginRegistry::discover(std::vector<std::string>& pro
   std::vector<PluginHandle> found;
   refused_.clear();
   std::map<std::string, fs::path> names; // registered name -> the file that won it
+  for (const PluginHandle& law : in_process_laws()) { // found first, as find() does
+    names.emplace(std::string(law->name()), law->path());
+    found.push_back(law);
+  }
   for (const auto& dir : search_path_) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
