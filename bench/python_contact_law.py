@@ -63,7 +63,7 @@ def main():
                                  numpy_linear_law.HISTORY, evaluate=timed,
                                  prepare=numpy_linear_law.prepare,
                                  time_scales=numpy_linear_law.time_scales)
-    run(args.scene, "numpy_timed", args)
+    timed_wall, _ = run(args.scene, "numpy_timed", args)
 
     print(f"scene {args.scene}: {args.repeats} runs per law, alternately; medians")
     per_step = {}
@@ -79,12 +79,14 @@ def main():
     steps = results["NumPy " + numpy_law].steps
     calls = body["calls"]
     extra = (npy - cpp) * steps / calls  # wall time the Python law adds per batch call
+    # From the timed run alone: its wall less the law's body less the C++ run's is the host's.
     inside = body["seconds"] / calls
+    host = (timed_wall - body["seconds"] - cpp * steps) / calls
     print(f"  NumPy / C++ time per step: {npy / cpp:.1f}x")
     print(f"  per contact-batch call ({calls} calls, {calls / steps:.2f} per step): "
-          f"{1e6 * extra:.1f} us added over C++, of which {1e6 * inside:.1f} us in the NumPy "
-          f"body of evaluate() and {1e6 * (extra - inside):.1f} us in the host's side "
-          f"(GIL, views, the call)")
+          f"{1e6 * extra:.1f} us added over C++ (medians); in one timed run: "
+          f"{1e6 * inside:.1f} us in the NumPy body of evaluate(), {1e6 * host:.1f} us in the "
+          f"host's side (GIL, 13 views, the call into Python)")
 
 
 if __name__ == "__main__":

@@ -78,12 +78,14 @@ class Conformance(unittest.TestCase):
 
 
 class StandardScenePower(unittest.TestCase):
-    """A short run of the standard scene (1 settling, 2 measured revolutions) with each law."""
+    """A short run of the standard scene with each law: 0.1 s of settling, no discarded
+    revolution, two measured ones (423 000 steps; about 90 s with the NumPy law)."""
 
     @classmethod
     def setUpClass(cls):
         def short(law):
-            return scene(law).set("run.settle_revolutions", 1).set("run.revolutions", 2)
+            return scene(law).set("run.settle_time", 0.1).set("run.settle_revolutions", 0) \
+                .set("run.revolutions", 2)
         cls.cpp = millsim.run(short(CPP_LAW))
         cls.py = millsim.run(short(NUMPY_LAW))
 
