@@ -77,17 +77,16 @@ class Conformance(unittest.TestCase):
         self.assertIn("fail", [status for _, status, _ in results])
 
 
-class StandardScenePower(unittest.TestCase):
-    """A short run of the standard scene with each law: 0.1 s of settling, no discarded
-    revolution, two measured ones (423 000 steps; about 90 s with the NumPy law)."""
+class MillPower(unittest.TestCase):
+    """A run of the small test mill (0.254 m, 44 balls, 134 000 steps; about 15 s with the
+    NumPy law) with each law. The standard scene's power, which takes about 90 s with the
+    NumPy law, is checked the same way by examples/notebooks/numpy_contact_law.ipynb
+    (python.notebook.numpy_contact_law)."""
 
     @classmethod
     def setUpClass(cls):
-        def short(law):
-            return scene(law).set("run.settle_time", 0.1).set("run.settle_revolutions", 0) \
-                .set("run.revolutions", 2)
-        cls.cpp = millsim.run(short(CPP_LAW))
-        cls.py = millsim.run(short(NUMPY_LAW))
+        cls.cpp = millsim.run(scene(CPP_LAW, SMALL))
+        cls.py = millsim.run(scene(NUMPY_LAW, SMALL))
 
     def test_power_within_the_intervals_of_the_cpp_law(self):
         self.assertTrue(self.py.complete)
@@ -97,6 +96,23 @@ class StandardScenePower(unittest.TestCase):
 
     def test_summary_names_the_python_law(self):
         self.assertEqual(self.py.summary["scene"]["contact"]["law"], NUMPY_LAW)
+
+
+class Sweep(unittest.TestCase):
+    def test_a_sweep_runs_the_law_on_threads(self):
+        import tempfile
+        with tempfile.TemporaryDirectory() as work:
+            tables = {}
+            for law in (CPP_LAW, NUMPY_LAW):
+                study = Path(work) / f"{law}.toml"
+                study.write_text(f'base = "{SMALL}"\nset = ["contact.law=\\"{law}\\""]\n'
+                                 '[[axis]]\nkey = "charge.filling"\nvalues = [0.25, 0.3]\n')
+                tables[law] = millsim.sweep(study, jobs=2)
+        cpp, py = tables[CPP_LAW], tables[NUMPY_LAW]
+        self.assertEqual(py["status"].tolist(), ["ok", "ok"])
+        for case in range(2):
+            self.assertLessEqual(abs(py["power_kw"][case] - cpp["power_kw"][case]),
+                                 cpp["power_kw_ci95"][case])
 
 
 class Failures(unittest.TestCase):

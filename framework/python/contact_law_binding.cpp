@@ -47,6 +47,37 @@ void keep(py::error_already_set& e) {
   if (!pending_error()) pending_error().emplace(std::move(e));
 }
 
+// The GIL for a call into a law. A thread that has a Python thread state (the one that called
+// millsim) takes the GIL on it. A thread that has none (a sweep's worker) gets one at its first
+// call, kept until the thread ends: left to pybind11, every call would make and delete one,
+// which made a sweep's case 2.6 times as costly in CPU time as the same run.
+class LawGil {
+public:
+  LawGil() {
+    if (PyGILState_GetThisThreadState() == nullptr) kept_state().make();
+    gil_.emplace(); // finds the thread's state, kept or its own
+  }
+
+private:
+  struct KeptState {
+    PyThreadState* state = nullptr;
+    void make() {
+      if (state == nullptr) state = PyThreadState_New(PyInterpreterState_Main());
+    }
+    ~KeptState() {
+      if (state == nullptr || !Py_IsInitialized()) return;
+      PyEval_RestoreThread(state);
+      PyThreadState_Clear(state);
+      PyThreadState_DeleteCurrent();
+    }
+  };
+  static KeptState& kept_state() {
+    thread_local KeptState kept;
+    return kept;
+  }
+  std::optional<py::gil_scoped_acquire> gil_;
+};
+
 // The NumPy face of one batch: views of the engine's arrays, inputs read-only.
 struct BatchViews {
   size_t count;
@@ -89,7 +120,7 @@ struct PythonLaw {
   }
 
   std::string call_prepare(const double* values, double* out) {
-    py::gil_scoped_acquire gil;
+    LawGil gil;
     try {
       py::dict named;
       for (size_t i = 0; i < parameter_names.size(); ++i)
@@ -105,7 +136,7 @@ struct PythonLaw {
   }
 
   void call_evaluate(const double* p, millsim_contact_batch& b) {
-    py::gil_scoped_acquire gil;
+    LawGil gil;
     if (!pending_error()) {
       try {
         const size_t n = b.count;
@@ -140,7 +171,7 @@ struct PythonLaw {
 
   void call_time_scales(const double* p, double m_eff, double m_eff_tangential, double r_eff,
                         double impact_velocity, double& contact_time, double& critical) {
-    py::gil_scoped_acquire gil;
+    LawGil gil;
     contact_time = critical = nan;
     if (pending_error()) return;
     try {
