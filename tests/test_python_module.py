@@ -194,5 +194,71 @@ class Interrupt(unittest.TestCase):
         self.assertFalse((split / "checkpoint.bin").exists())
 
 
+class StatesAndObservers(unittest.TestCase):
+    """The charge at chosen times and the observers' files as arrays, on the small mill."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.whole = millsim.run(SMALL)
+        cls.dt = tomllib.loads(SMALL.read_text())["run"]["time_step"]
+        scene = millsim.Scene.from_file(SMALL)
+        for key in ("impact_spectra", "wear_map", "charge_profile"):
+            scene.set(f"output.{key}", True)
+        # the second time falls within the run's last step: the state there is the final one
+        cls.times = [0.1, cls.whole.simulated_s - 0.5 * cls.dt, cls.whole.simulated_s + 1.0]
+        cls.observed = millsim.run(scene, state_times=cls.times)
+
+    def test_states_are_taken_at_the_first_step_at_or_after_each_time(self):
+        states = self.observed.states
+        self.assertEqual(len(states), 2)  # the last time lies after the run's end
+        for state, t in zip(states, self.times):
+            self.assertGreaterEqual(state.time_s, t)
+            self.assertLess(state.time_s, t + self.dt * (1 + 1e-9))
+        # the observers change nothing in the run: the state at the last step is the final one
+        np.testing.assert_array_equal(states[1].position, self.whole.state.position)
+        np.testing.assert_array_equal(states[1].spin, self.whole.state.spin)
+        self.assertFalse(np.array_equal(states[0].position, states[1].position))
+
+    def test_bad_state_times_are_refused(self):
+        for times in ([0.2, 0.1], [-1.0], [float("nan")]):
+            with self.assertRaises(ValueError):
+                millsim.run(SMALL, state_times=times)
+
+    def test_impact_spectra_sum_to_the_summary(self):
+        spectra = self.observed.observers["impact_spectra"]
+        summary = self.observed.summary["observers"]["impact_spectra"]
+        for pair in ("ball_ball", "ball_shell", "ball_lifter"):
+            rows = spectra[(spectra["pair_class"] == pair) & (spectra["spectrum"] == "energy_j")]
+            self.assertGreater(len(rows), 0)
+            self.assertAlmostEqual(rows["power_w"].sum(), summary[pair]["power_w"],
+                                   delta=1e-8 * summary[pair]["power_w"])
+
+    def test_wear_map_and_occupancy_have_their_csv_columns(self):
+        wear = self.observed.observers["wear_map"]
+        self.assertIn("intensity_w_per_m2", wear.dtype.names)
+        self.assertTrue((wear["normal_w"] >= 0).all())
+        occupancy = self.observed.observers["charge_profile"]["occupancy"]
+        self.assertTrue(((occupancy >= 0) & (occupancy <= 1)).all())
+        self.assertGreater(occupancy.max(), 0.5)  # the bed's core is densely packed
+
+    def test_a_slab_refuses_state_times_before_running(self):
+        slab = SOURCE / "examples" / "scenes" / "standard_slab_3d.toml"
+        with self.assertRaisesRegex(ValueError, "slab_3d"):
+            millsim.run(slab, state_times=[0.1])
+
+    def test_a_run_without_observers_has_none(self):
+        self.assertEqual(self.whole.observers, {})
+
+    def test_revolutions_frame_is_the_table_or_says_what_is_missing(self):
+        try:
+            import pandas  # noqa: F401
+        except ImportError:
+            with self.assertRaisesRegex(ImportError, "pandas"):
+                self.whole.revolutions_frame()
+            return
+        frame = self.whole.revolutions_frame()
+        self.assertEqual(list(frame.columns), list(self.whole.revolutions.dtype.names))
+
+
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)

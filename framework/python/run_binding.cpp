@@ -18,6 +18,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <optional>
 
 namespace py = pybind11;
@@ -87,19 +89,60 @@ private:
   std::optional<py::error_already_set> error_;
 };
 
+py::dict ball_arrays(const Balls& b, double time) {
+  py::dict balls;
+  balls["time_s"] = time;
+  balls["position"] = pairs(b.x, b.y);
+  balls["velocity"] = pairs(b.vx, b.vy);
+  balls["spin"] = column(b.omega);
+  balls["radius"] = column(b.radius);
+  balls["mass"] = column(b.mass);
+  return balls;
+}
+
+// The ball state at each of `times` [s] (ascending): taken after the first step at or after
+// it, through the run's timed look.
+struct StateLooks {
+  std::vector<double> times;
+  std::vector<std::pair<double, Balls>> taken; // (engine time, balls)
+
+  TimedHook hook() {
+    if (times.empty()) return {};
+    return {times.front(), [this](const Engine& e) {
+              taken.emplace_back(e.time(), e.balls());
+              while (taken.size() < times.size() && times[taken.size()] <= e.time())
+                taken.emplace_back(e.time(), e.balls()); // two times within one step
+              return taken.size() < times.size() ? times[taken.size()]
+                                                 : std::numeric_limits<double>::infinity();
+            }};
+  }
+};
+
 py::dict run(const Scene& scene, const std::optional<fs::path>& output, const py::object& progress,
-             bool resume, int checkpoint_every) {
+             bool resume, int checkpoint_every, std::vector<double> state_times) {
   const SceneSpec spec = scene.resolve();
   const MillModel model = build_mill(spec);
   if (resume && !output) throw py::value_error("resume=True needs an output directory");
   if (checkpoint_every < 1) throw py::value_error("checkpoint_every must be at least 1");
+  const bool slab = model.kind == ModelKind::slab_3d;
+  if (slab && !state_times.empty())
+    throw py::value_error("state_times: a slab_3d run has no state looks yet (2D scenes only)");
+  for (size_t k = 0; k < state_times.size(); ++k)
+    if (!std::isfinite(state_times[k]) || state_times[k] < 0.0 ||
+        (k > 0 && state_times[k] < state_times[k - 1]))
+      throw py::value_error("state_times must be finite, non-negative and ascending [s]");
+  if (resume && !state_times.empty())
+    throw py::value_error("state_times cannot be combined with resume=True (the times before "
+                          "the checkpoint are gone)");
+  StateLooks looks{std::move(state_times), {}};
 
   PythonSide python(progress);
   SimulationHooks hooks;
   hooks.progress = [&](const RunProgress& p) { python.on_progress(p); };
   hooks.should_stop = [&] { return python.should_stop(); };
-  std::optional<Balls> final_balls;
-  hooks.finished = [&](const Engine& e) { final_balls = e.balls(); };
+  std::optional<std::pair<double, Balls>> final_balls;
+  hooks.finished = [&](const Engine& e) { final_balls.emplace(e.time(), e.balls()); };
+  hooks.timed = looks.hook();
 
   SimulationResult result;
   toml::table summary;
@@ -131,18 +174,18 @@ py::dict run(const Scene& scene, const std::optional<fs::path>& output, const py
     for (size_t j = 0; j < row.size(); ++j)
       rows(i, j) = row[j];
   }
-  py::dict balls;
-  balls["position"] = pairs(final_balls->x, final_balls->y);
-  balls["velocity"] = pairs(final_balls->vx, final_balls->vy);
-  balls["spin"] = column(final_balls->omega);
-  balls["radius"] = column(final_balls->radius);
-  balls["mass"] = column(final_balls->mass);
+  py::list states;
+  for (const auto& [time, balls] : looks.taken)
+    states.append(ball_arrays(balls, time));
 
   py::dict out;
   out["summary"] = to_python(summary);
   out["columns"] = names;
   out["table"] = table;
-  out["balls"] = balls;
+  // The 3D slab's engine has no end-of-run hook yet: no state.
+  out["balls"] = final_balls ? py::object(ball_arrays(final_balls->second, final_balls->first))
+                             : py::object(py::none());
+  out["states"] = states;
   out["mass_scale"] = model.mass_scale;
   return out;
 }
@@ -153,11 +196,13 @@ void bind_run(py::module_& m) {
   m.def(
       "_run",
       [](const Scene& scene, const std::optional<fs::path>& output, const py::object& progress,
-         bool resume, int checkpoint_every) {
-        return with_python_laws([&] { return run(scene, output, progress, resume, checkpoint_every); });
+         bool resume, int checkpoint_every, std::vector<double> state_times) {
+        return with_python_laws([&] {
+          return run(scene, output, progress, resume, checkpoint_every, std::move(state_times));
+        });
       },
       py::arg("scene"), py::arg("output"), py::arg("progress"), py::arg("resume"),
-        py::arg("checkpoint_every"),
+      py::arg("checkpoint_every"), py::arg("state_times"),
         "Runs a scene as `millsim run` does; millsim.run wraps the result");
 }
 

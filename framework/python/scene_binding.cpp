@@ -87,6 +87,17 @@ void bind_scene(py::module_& m) {
           },
           "Checks every key as `millsim check` does; returns the resolved scene (defaults filled "
           "in) as a dict, or raises SceneError naming file, line and key")
+      .def(
+          "_observers",
+          [](const Scene& s) {
+            const OutputOptions o = s.resolve().output;
+            std::vector<std::string> on;
+            if (o.impact_spectra) on.emplace_back("impact_spectra");
+            if (o.wear_map) on.emplace_back("wear_map");
+            if (o.charge_profile) on.emplace_back("charge_profile");
+            return on;
+          },
+          "The observers with CSV files that the scene switches on (output.*)")
       .def_property_readonly("source", [](const Scene& s) { return s.source; })
       .def(
           "to_dict", [](const Scene& s) { return to_python(s.document()); },
