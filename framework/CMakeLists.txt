@@ -43,7 +43,7 @@ endfunction()
 # The plugin host: finds, checks and loads contact laws and liner geometries.
 millsim_room(plugins
   SOURCES src/plugins/plugin_registry.cpp src/plugins/elf_symbols.cpp src/plugins/contact_model.cpp
-          src/plugins/geometry_outline.cpp
+          src/plugins/geometry_outline.cpp src/plugins/material_combine.cpp
   PUBLIC millsim::plugin_api
   PRIVATE Boost::filesystem Boost::headers ${CMAKE_DL_LIBS})
 
@@ -57,6 +57,7 @@ millsim_room(io SOURCES src/io/atomic_file.cpp src/io/number_text.cpp PRIVATE fm
 millsim_room(core
   SOURCES src/core/outline.cpp src/core/liner.cpp src/core/outline_check.cpp src/core/cell_grid.cpp
           src/core/engine.cpp src/core/charge.cpp src/core/run_schedule.cpp src/core/energy_watch.cpp
+          src/core/pair_models.cpp
   ROOMS plugins stats
   PUBLIC Eigen3::Eigen)
 
@@ -70,7 +71,8 @@ millsim_room(core3d
 # Scene files (TOML) to validated plain structs.
 millsim_room(scene
   SOURCES src/scene/scene_error.cpp src/scene/resource_limits.cpp src/scene/input_file.cpp
-          src/scene/table_reader.cpp src/scene/liner_profile.cpp
+          src/scene/table_reader.cpp src/scene/liner_profile.cpp src/scene/scene_materials.cpp
+          src/scene/material_pairs.cpp
           src/scene/scene_reader.cpp src/scene/scene_include.cpp ${CMAKE_CURRENT_BINARY_DIR}/standard_scene.cpp
   ROOMS core plugins
   PUBLIC tomlplusplus::tomlplusplus

@@ -24,6 +24,7 @@ add_executable(millsim_tests
   test_scene_include.cpp
   test_mser.cpp
   test_scene_pairs.cpp
+  test_materials.cpp
   test_mill.cpp
   test_target_ci.cpp
   test_cli.cpp

@@ -65,10 +65,12 @@ TEST(Cli, PluginsShowsVersionReferenceAndHistoryOfTheLaws) {
   const CliResult r = run_millsim("plugins");
   EXPECT_EQ(r.code, 0) << r.output;
   for (const char* expected :
-       {"hertz_mindlin (contact law 1.2.0, ABI 1.2)", "reference: Hertz (1882); Mindlin",
+       {"hertz_mindlin (contact law 1.3.0, ABI 1.3)", "reference: Hertz (1882); Mindlin",
         "youngs_modulus       [Pa] default 2e+11, >0", "history: shear_stiffness [N/m], even",
         "linear_spring_dashpot (contact law 1.3.0", "history: shear_displacement [m], even",
-        "rolling_friction     [1] default 0, >=0", "(calibrated at start-up to be realised)"})
+        "rolling_friction     [1] default 0, >=0", "(calibrated at start-up to be realised)",
+        "of the material (material: the law combines two)",
+        "(material: harmonic mean for a pair)"})
     EXPECT_NE(r.output.find(expected), std::string::npos) << expected << "\n" << r.output;
 }
 

@@ -300,7 +300,7 @@ TEST(ContactLaws3d, LawsWithout3dContactsAreRefusedWithTheFix) {
     ADD_FAILURE() << "a law without force_3d was accepted for 3D";
   } catch (const PluginError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("(ABI 1.2"), std::string::npos) << what;
+    EXPECT_NE(what.find("(ABI 1.3"), std::string::npos) << what;
     EXPECT_NE(what.find("defines no force_3d"), std::string::npos) << what;
   }
 }
@@ -339,7 +339,7 @@ TEST(ContactLaws3d, PluginsCommandSaysWhichLawsHave3dContacts) {
 TEST(ContactLaws3d, PluginTestSaysTwoDOnlyForALawWithout3dContacts) {
   const CliResult r = run_millsim(std::string("plugin test ") + MILLSIM_LAW_TEST_PLUGIN_DIR +
                                   "/walton_braun_stiffnesses.so");
-  EXPECT_NE(r.output.find("SKIP  3D contacts: 2D only: the law has no force_3d (ABI 1.2)"),
+  EXPECT_NE(r.output.find("SKIP  3D contacts: 2D only: the law has no force_3d (ABI 1.3)"),
             std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find("PASS  3D:"), std::string::npos) << r.output;

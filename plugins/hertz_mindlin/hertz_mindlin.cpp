@@ -13,11 +13,13 @@
 //   the tangential spring, as in the EDEM theory reference guide).
 // Rolling resistance (off by default): constant directional torque, millsim/sdk_contact.hpp.
 //
-// Materials: the parameters describe one material and both bodies are of it, so for
-// identical materials E* = E / (2 (1 - nu^2)) and G* = G / (2 (2 - nu)), G = E / (2 (1 + nu)).
-// This holds for ball-liner contacts too (the liner is of the balls' material unless
-// [contact.ball_liner] gives other values). For a liner of another material 2 with E_2,
-// nu_2, give the equivalent E = 2 (1 - nu^2) / ((1 - nu^2)/E + (1 - nu_2^2)/E_2) there.
+// Materials: E and nu are material properties (MILLSIM_PARAM_MATERIAL). The values prepare()
+// gets describe a pair as if both bodies were of one material, E* = E / (2 (1 - nu^2)) and
+// G* = G / (2 (2 - nu)), G = E / (2 (1 + nu)). For bodies of two materials (a scene's
+// [materials.NAME]) combine_materials() below gives the pair the E and nu whose E* and G* are
+// Hertz's and Mindlin's:
+//   1/E* = (1 - nu_a^2)/E_a + (1 - nu_b^2)/E_b,   1/G* = (2 - nu_a)/G_a + (2 - nu_b)/G_b,
+// so that a liner of another material needs no hand-made "equivalent E".
 //
 // Modelling choices a user should know:
 // - clamp_normal_force = 0 (default): the normal force is not clamped at zero, so near
@@ -55,7 +57,7 @@ namespace {
 
 struct HertzMindlin {
   static constexpr const char* name = "hertz_mindlin";
-  static constexpr const char* version = "1.2.0";
+  static constexpr const char* version = "1.3.0";
   static constexpr const char* summary =
       "Hertz normal force with viscoelastic damping, Mindlin shear stiffness, Coulomb cap";
   static constexpr const char* reference =
@@ -63,10 +65,10 @@ struct HertzMindlin {
       "Powder Technol. 71 (1992) 239-250; Antypov & Elliott, EPL 94 (2011) 50004";
 
   static constexpr millsim_param_spec params[] = {
-      {"youngs_modulus", "Pa", "Young's modulus E of the material of both bodies", 2.0e11, 0.0,
-       millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
+      {"youngs_modulus", "Pa", "Young's modulus E of the material", 2.0e11, 0.0,
+       millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL},
       {"poisson_ratio", "1", "Poisson's ratio nu of the material", 0.3, -1.0, 0.5,
-       MILLSIM_PARAM_MIN_EXCLUSIVE},
+       MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL},
       {"restitution", "1", "coefficient of restitution of a normal impact (realised)", 0.5, 0.0,
        1.0, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_RESTITUTION},
       {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},
@@ -117,6 +119,25 @@ struct HertzMindlin {
     p.alpha_t = std::sqrt(2.0 / 3.0) * p.alpha;
     p.mu = values[3];
     p.mu_r = values[4];
+    return {};
+  }
+
+  // E* and G* of two materials (Hertz, Mindlin), written back as the E and nu of one
+  // material with the same E* and G*: G*/E* = (1 - nu)/(2 (2 - nu)) gives
+  // nu = (1 - 4 rho)/(1 - 2 rho) for rho = G*/E*, which lies between the two materials' nu
+  // (rho of the pair is a mediant of theirs), then E = 2 (1 - nu^2) E*.
+  static std::string combine_materials(const double* a, const double* b, double* pair) {
+    std::copy_n(a, std::size(params), pair); // the pair's own parameters agree in a and b
+    const auto compliance = [](const double* m) { return (1.0 - m[1] * m[1]) / m[0]; };
+    const auto shear_compliance = [](const double* m) {
+      return (2.0 - m[1]) * 2.0 * (1.0 + m[1]) / m[0]; // (2 - nu) / G
+    };
+    const double e_star = 1.0 / (compliance(a) + compliance(b));
+    const double g_star = 1.0 / (shear_compliance(a) + shear_compliance(b));
+    const double rho = g_star / e_star;
+    const double nu = (1.0 - 4.0 * rho) / (1.0 - 2.0 * rho);
+    pair[0] = 2.0 * (1.0 - nu * nu) * e_star;
+    pair[1] = nu;
     return {};
   }
 

@@ -38,6 +38,9 @@
 //   dashpot part. Both rules keep the spring from storing more energy than was put in, so
 //   loading, sliding and unloading never create energy.
 // - Work done against rolling resistance is booked as friction slip.
+// - Materials (ABI 1.3): the stiffnesses are material properties; for bodies of two
+//   materials the pair gets the harmonic mean 2 k_a k_b / (k_a + k_b), two springs in series
+//   each of twice its material's stiffness (the value of a material against itself).
 #include <millsim/sdk.hpp>
 #include <millsim/sdk_contact.hpp>
 
@@ -59,9 +62,11 @@ struct LinearSpringDashpot {
 
   static constexpr millsim_param_spec params[] = {
       {"normal_stiffness", "N/m", "normal spring constant k_n", 4.0e5, 0.0, millsim::sdk::unbounded,
-       MILLSIM_PARAM_MIN_EXCLUSIVE},
+       MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL |
+           MILLSIM_PARAM_COMBINE_HARMONIC},
       {"shear_stiffness", "N/m", "shear spring constant k_t", 3.0e5, 0.0, millsim::sdk::unbounded,
-       MILLSIM_PARAM_MIN_EXCLUSIVE},
+       MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL |
+           MILLSIM_PARAM_COMBINE_HARMONIC},
       {"restitution", "1", "coefficient of restitution of a normal impact (realised)", 0.5, 0.0,
        1.0, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_RESTITUTION},
       {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},

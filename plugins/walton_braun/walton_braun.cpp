@@ -15,6 +15,9 @@
 // - The normal force is clamped at zero and there is no normal dashpot: all normal
 //   dissipation is the hysteresis, booked as normal damping work.
 // - The contact time and the critical step use the stiffer k2.
+// - Materials (ABI 1.3): the stiffnesses are material properties; for bodies of two
+//   materials the pair gets the harmonic mean 2 k_a k_b / (k_a + k_b), two springs in series
+//   each of twice its material's stiffness (the value of a material against itself).
 //
 // In 3D (force_3d, ABI 1.2) the shear spring xi is a tangent vector that the host turns into
 // the current contact plane, with the Coulomb rule on |k_t xi| (millsim/sdk_contact.hpp);
@@ -42,12 +45,14 @@ struct WaltonBraun {
 
   static constexpr millsim_param_spec params[] = {
       {"loading_stiffness", "N/m", "normal spring constant k1 while loading", 4.0e5, 0.0,
-       millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
+       millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL |
+           MILLSIM_PARAM_COMBINE_HARMONIC},
       {"restitution", "1",
        "coefficient of restitution of a normal impact: unloading stiffness k2 = k1 / e^2", 0.5,
        0.0, 1.0, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_RESTITUTION},
       {"shear_stiffness", "N/m", "shear spring constant k_t", 3.0e5, 0.0, millsim::sdk::unbounded,
-       MILLSIM_PARAM_MIN_EXCLUSIVE},
+       MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL |
+           MILLSIM_PARAM_COMBINE_HARMONIC},
       {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},
   };
 

@@ -1,4 +1,4 @@
-/* millsim plugin ABI, version 1.2.
+/* millsim plugin ABI, version 1.3.
  *
  * A plugin is a shared library that exports one C function,
  *     const millsim_plugin_manifest* millsim_get_manifest(void);
@@ -10,8 +10,9 @@
  * Versioning: a change of MILLSIM_ABI_MAJOR breaks plugins; a minor version only appends
  * members at the end of structs (whose sizes the host checks) or flags, and never changes
  * meaning. 1.1 added MILLSIM_PARAM_RESTITUTION; 1.2 added contacts in three dimensions
- * (millsim_contact_law_3d_api, appended to the manifest). The host still loads 1.0 and 1.1
- * plugins, for 2D scenes.
+ * (millsim_contact_law_3d_api, appended to the manifest); 1.3 added materials (the
+ * MILLSIM_PARAM_MATERIAL flags and combine_materials, appended to the manifest). The host
+ * still loads 1.0 and 1.1 plugins, for 2D scenes, and 1.2 plugins, without materials.
  *
  * Units are SI everywhere. Conventions for a contact between body i and body j (j may be
  * the liner): n is the unit normal pointing from j to i, t = z x n its tangent in the
@@ -27,7 +28,7 @@
 #include <stdint.h>
 
 #define MILLSIM_ABI_MAJOR 1
-#define MILLSIM_ABI_MINOR 2
+#define MILLSIM_ABI_MINOR 3
 #define MILLSIM_MANIFEST_SYMBOL "millsim_get_manifest"
 
 #ifdef __cplusplus
@@ -49,7 +50,19 @@ typedef enum millsim_param_flags {
    * the law's own evaluate() and adjusts the value it passes to prepare() until the realised
    * restitution equals the requested one; the law derives its damping from that value as
    * usual. The host ignores the flag in plugins built for ABI 1.0. */
-  MILLSIM_PARAM_RESTITUTION = 16
+  MILLSIM_PARAM_RESTITUTION = 16,
+  /* ABI 1.3: a property of one body's material (a modulus, a stiffness), which a scene's
+   * [materials.NAME] may give. For a pair of bodies of materials a and b the host hands
+   * prepare() the pair's value: the law's combine_materials() when it has one, else the
+   * rule below (the arithmetic mean (a + b) / 2 unless a COMBINE flag names another); a
+   * material that meets itself, or an identical one, gives its own value in either case.
+   * Parameters without the flag belong to the pair (restitution, friction): [contact] or a
+   * [material_pairs.A.B] table gives them. The host ignores these flags in plugins built
+   * for ABI 1.0 to 1.2. */
+  MILLSIM_PARAM_MATERIAL = 32,
+  MILLSIM_PARAM_COMBINE_HARMONIC = 64,  /* 2 a b / (a + b): two springs in series, each of
+                                           twice its material's stiffness */
+  MILLSIM_PARAM_COMBINE_GEOMETRIC = 128 /* sqrt(a b) */
 } millsim_param_flags;
 
 /* One scene key a plugin reads, e.g. `normal_stiffness` under [contact]. */
@@ -238,6 +251,15 @@ typedef struct millsim_plugin_manifest {
   uint32_t contact_law_3d_api_size;
   /* null: the law runs 2D scenes only, and a 3D scene that names it is refused */
   const millsim_contact_law_3d_api* contact_law_3d;
+
+  /* ABI 1.3 (absent from older manifests, which the host reads by their smaller size): null,
+   * or how the values of two materials combine into a pair's, for laws whose pair values
+   * couple parameters (Hertz: E* and G* from E and nu of both). `material_a`, `material_b`
+   * and `pair` hold the law's n_params values in declared order; a and b agree on every
+   * parameter without MILLSIM_PARAM_MATERIAL, and the law writes all of `pair`. Returns 0,
+   * or non-zero after writing a message to `error`. Not called when a and b are equal. */
+  int (*combine_materials)(const double* material_a, const double* material_b, double* pair,
+                           char* error, size_t error_size);
 } millsim_plugin_manifest;
 
 typedef const millsim_plugin_manifest* (*millsim_manifest_fn)(void);

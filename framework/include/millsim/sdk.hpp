@@ -25,6 +25,12 @@
 // without force_3d it is null and a 3D scene refuses the law. The host has turned every
 // TANGENT_VECTOR slot into the current contact plane before force_3d sees it.
 //
+// Materials (ABI 1.3): a parameter flagged MILLSIM_PARAM_MATERIAL is a property of one body's
+// material, which the host combines for a pair by its MILLSIM_PARAM_COMBINE rule. A law whose
+// pair values couple parameters may add instead
+//   static std::string combine_materials(const double* a, const double* b, double* pair);
+// writing all of `pair` (values in params order) and returning "" or an error.
+//
 // A liner geometry is a struct with name, version, summary, reference, params[] and
 //   static std::string build(const double* values, double shell_radius,
 //                            std::vector<millsim_primitive>& outline);
@@ -354,6 +360,31 @@ template <class Law> struct ContactLaw3dAdapter {
                                                   &evaluate};
 };
 
+// The manifest's combine_materials: the law's own, adapted, or null.
+template <class Law> struct CombineMaterialsAdapter {
+  static int combine(const double* a, const double* b, double* pair, char* error,
+                     size_t error_size) {
+    try {
+      const std::string message = Law::combine_materials(a, b, pair);
+      if (message.empty()) return 0;
+      write_error(message, error, error_size);
+      return 1;
+    } catch (const std::exception& e) {
+      write_error(e.what(), error, error_size);
+      return 1;
+    }
+  }
+};
+
+template <class Law> constexpr auto combine_materials_function() {
+  using Fn = decltype(millsim_plugin_manifest::combine_materials);
+  if constexpr (requires { &Law::combine_materials; }) {
+    return Fn{&CombineMaterialsAdapter<Law>::combine};
+  } else {
+    return Fn{nullptr};
+  }
+}
+
 // The manifest's contact_law_3d: the adapter's api when the law has force_3d, else null.
 template <class Law> constexpr const millsim_contact_law_3d_api* contact_law_3d_api() {
   if constexpr (has_force_3d<Law>()) {
@@ -388,7 +419,8 @@ template <class Geometry> struct GeometryAdapter {
 template <class Plugin>
 constexpr millsim_plugin_manifest
 make_manifest(int32_t kind, const millsim_contact_law_api* law, const millsim_geometry_api* geometry,
-              const millsim_contact_law_3d_api* law_3d = nullptr) {
+              const millsim_contact_law_3d_api* law_3d = nullptr,
+              decltype(millsim_plugin_manifest::combine_materials) combine = nullptr) {
   return millsim_plugin_manifest{MILLSIM_ABI_MAJOR,
                                  MILLSIM_ABI_MINOR,
                                  sizeof(millsim_plugin_manifest),
@@ -409,7 +441,8 @@ make_manifest(int32_t kind, const millsim_contact_law_api* law, const millsim_ge
                                  sizeof(millsim_history_spec_3d),
                                  sizeof(millsim_contact_batch_3d),
                                  sizeof(millsim_contact_law_3d_api),
-                                 law_3d};
+                                 law_3d,
+                                 combine};
 }
 
 } // namespace millsim::sdk
@@ -425,7 +458,8 @@ make_manifest(int32_t kind, const millsim_contact_law_api* law, const millsim_ge
   extern "C" MILLSIM_EXPORT const millsim_plugin_manifest* millsim_get_manifest(void) {            \
     static millsim_plugin_manifest manifest = ::millsim::sdk::make_manifest<LAW>(                  \
         MILLSIM_KIND_CONTACT_LAW, &::millsim::sdk::ContactLawAdapter<LAW>::api, nullptr,           \
-        ::millsim::sdk::contact_law_3d_api<LAW>());                                                \
+        ::millsim::sdk::contact_law_3d_api<LAW>(),                                                 \
+        ::millsim::sdk::combine_materials_function<LAW>());                                        \
     manifest.toolchain = ::millsim::sdk::toolchain();                                              \
     return &manifest;                                                                              \
   }

@@ -28,26 +28,31 @@ ImpactCase design_impact(const SceneSpec& scene, ImpactPair pair) {
   return {pair, mass, 0.5 * d, std::sqrt(2.0 * standard_gravity * scene.mill_diameter)};
 }
 
-std::vector<PairRestitution> realise_restitution(const SceneSpec& scene) {
+std::string pair_restitution_name(const PairRestitution& p) {
+  std::string name(impact_pair_name(p.pair));
+  if (!p.materials.empty()) name.append(" ").append(p.materials);
+  return name;
+}
+
+std::vector<PairRestitution> realise_restitution(const SceneSpec& scene,
+                                                 const std::vector<MaterialPair>& pairs) {
   std::vector<PairRestitution> out;
-  const struct {
-    ImpactPair pair;
-    const PluginChoice* choice;
-    const char* table;
-  } classes[] = {{ImpactPair::ball_ball, &scene.contact, "contact"},
-                 {ImpactPair::ball_liner, &scene.ball_liner_contact, "contact.ball_liner"}};
-  for (const auto& c : classes) {
-    const auto index = restitution_parameter(*c.choice->plugin);
+  for (size_t m = 0; m < pairs.size(); ++m) {
+    const MaterialPair& pair = pairs[m];
+    const PluginChoice& choice = pair.liner ? scene.ball_liner_contact : scene.contact;
+    const auto index = restitution_parameter(*choice.plugin);
     if (!index) continue;
-    const ImpactCase impact = design_impact(scene, c.pair);
-    PairRestitution p{c.pair, std::string(c.choice->plugin->name()), *index, impact.speed,
-                      2.0 * impact.ball_radius, {}};
+    const ImpactPair impact_pair = pair.liner ? ImpactPair::ball_liner : ImpactPair::ball_ball;
+    const ImpactCase impact = design_impact(scene, impact_pair);
+    PairRestitution p{impact_pair,  m, pair.name, std::string(choice.plugin->name()), *index,
+                      impact.speed, 2.0 * impact.ball_radius, {}};
     try {
-      p.calibration = calibrate_restitution(c.choice->plugin, c.choice->values, *index, impact);
+      p.calibration = calibrate_restitution(choice.plugin, pair.values, *index, impact);
     } catch (const std::exception& e) {
-      // Where the key was given: [contact.ball_liner] or, inherited, [contact].
-      const std::string name = c.choice->plugin->params()[*index].name;
-      std::string key = std::string(c.table) + "." + name;
+      // Where the key was given: a pair's table, [contact.ball_liner] or, inherited, [contact].
+      const std::string name = choice.plugin->params()[*index].name;
+      std::string key = pair.table + "." + name;
+      if (!scene.places.count(key)) key = std::string(pair.liner ? "contact.ball_liner" : "contact") + "." + name;
       if (!scene.places.count(key)) key = "contact." + name;
       throw SceneError(scene.place(key), key, e.what());
     }
@@ -56,12 +61,11 @@ std::vector<PairRestitution> realise_restitution(const SceneSpec& scene) {
   return out;
 }
 
-std::vector<double> law_input(const SceneSpec& scene, ImpactPair pair,
-                              const std::vector<PairRestitution>& pairs) {
-  std::vector<double> values =
-      (pair == ImpactPair::ball_ball ? scene.contact : scene.ball_liner_contact).values;
-  for (const PairRestitution& p : pairs)
-    if (p.pair == pair) values[p.parameter] = p.calibration.input;
+std::vector<double> law_input(const std::vector<MaterialPair>& pairs, size_t index,
+                              const std::vector<PairRestitution>& restitution) {
+  std::vector<double> values = pairs[index].values;
+  for (const PairRestitution& p : restitution)
+    if (p.material_pair == index) values[p.parameter] = p.calibration.input;
   return values;
 }
 

@@ -1,5 +1,7 @@
 // Start-up calibration of a scene's restitution: a scene's `restitution` is the one that is
-// realised. For each pair class whose law flags a MILLSIM_PARAM_RESTITUTION parameter, the
+// realised. For each pair of materials that meets (scene/material_pairs.hpp; one ball-ball
+// and one ball-liner pair for a scene without [materials]) whose law flags a
+// MILLSIM_PARAM_RESTITUTION parameter, the
 // law is handed, in place of the requested restitution, the value with which a single normal
 // impact realises it (calibrate_restitution, Runge-Kutta integrator). The scene keeps the
 // requested value; the value for the law is the calibration's `input`.
@@ -11,6 +13,7 @@
 #pragma once
 
 #include "calibrate/restitution_calibration.hpp"
+#include "scene/material_pairs.hpp"
 #include "scene/scene.hpp"
 
 #include <vector>
@@ -19,6 +22,8 @@ namespace millsim {
 
 struct PairRestitution {
   ImpactPair pair;
+  size_t material_pair;  // index into the scene's material_pairs()
+  std::string materials; // the pair's name ("steel/rubber"), empty without [materials]
   std::string law;
   size_t parameter;       // index of the flagged parameter in the law's values
   double impact_velocity; // [m/s]
@@ -28,14 +33,19 @@ struct PairRestitution {
 
 ImpactCase design_impact(const SceneSpec& scene, ImpactPair pair);
 
-// Calibrates the flagged restitution of scene.contact and scene.ball_liner_contact, one entry
-// per pair class whose law flags one. Throws SceneError naming the restitution key when a
-// target cannot be realised.
-std::vector<PairRestitution> realise_restitution(const SceneSpec& scene);
+// "ball-liner", or with materials "ball-liner steel/rubber": the calibration's name in
+// summaries and messages.
+std::string pair_restitution_name(const PairRestitution& p);
 
-// The values handed to the law of `pair`: the scene's, with the calibrated input (if `pairs`
-// holds one for it) in place of the requested restitution.
-std::vector<double> law_input(const SceneSpec& scene, ImpactPair pair,
-                              const std::vector<PairRestitution>& pairs);
+// Calibrates the flagged restitution of each of `pairs` (material_pairs(scene)), one entry per
+// pair whose law flags one. Throws SceneError naming the restitution key when a target
+// cannot be realised.
+std::vector<PairRestitution> realise_restitution(const SceneSpec& scene,
+                                                 const std::vector<MaterialPair>& pairs);
+
+// The values handed to the law of pairs[index]: the pair's, with the calibrated input (if
+// `restitution` holds one for it) in place of the requested restitution.
+std::vector<double> law_input(const std::vector<MaterialPair>& pairs, size_t index,
+                              const std::vector<PairRestitution>& restitution);
 
 } // namespace millsim

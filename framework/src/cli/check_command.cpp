@@ -32,7 +32,7 @@ int check_command(const std::string& file, const std::vector<std::string>& overr
   for (const PairRestitution& p : model.restitution)
     fmt::print("# {} restitution: target {:.6g}, passed to the law {:.10g}, realised {:.10g} "
                "({} single impacts at {:.3g} m/s)\n",
-               impact_pair_name(p.pair), p.calibration.target, p.calibration.input,
+               pair_restitution_name(p), p.calibration.target, p.calibration.input,
                p.calibration.realised, p.calibration.impacts, p.impact_velocity);
   fmt::print("# {} balls, slice mass {:.3f} kg, mill charge {:.1f} kg\n", model.balls,
              model.slice_mass, model.mill_mass);

@@ -24,6 +24,16 @@ std::string bound_text(const millsim_param_spec& p) {
   return out;
 }
 
+// " (material: ...)" for a parameter a scene's [materials.NAME] may give (ABI 1.3), else "".
+std::string material_note(const Plugin& law, const millsim_param_spec& p) {
+  const uint32_t flags = material_flags(law, p);
+  if (!(flags & MILLSIM_PARAM_MATERIAL)) return {};
+  if (law.combine_materials() != nullptr) return " (material: the law combines two)";
+  if (flags & MILLSIM_PARAM_COMBINE_HARMONIC) return " (material: harmonic mean for a pair)";
+  if (flags & MILLSIM_PARAM_COMBINE_GEOMETRIC) return " (material: geometric mean for a pair)";
+  return " (material: arithmetic mean for a pair)";
+}
+
 } // namespace
 
 int plugins_command() {
@@ -43,8 +53,9 @@ int plugins_command() {
                                        ? std::string("required")
                                        : fmt::format("default {:g}", p.default_value);
       const bool realised = (p.flags & MILLSIM_PARAM_RESTITUTION) && m.abi_minor >= 1;
-      fmt::print("    {:<20} [{}] {}, {}; {}{}\n", p.name, p.unit, fallback, bound_text(p), p.doc,
-                 realised ? " (calibrated at start-up to be realised)" : "");
+      fmt::print("    {:<20} [{}] {}, {}; {}{}{}\n", p.name, p.unit, fallback, bound_text(p), p.doc,
+                 realised ? " (calibrated at start-up to be realised)" : "",
+                 material_note(*plugin, p));
     }
     if (m.kind == MILLSIM_KIND_CONTACT_LAW) {
       for (size_t h = 0; h < m.contact_law->n_history; ++h) {

@@ -55,13 +55,18 @@ std::vector<int> ball_counts(const ChargeRecipe& recipe, double mill_area) {
   return counts;
 }
 
-Balls place_charge(const ChargeRecipe& recipe, const std::vector<int>& counts, double free_radius,
-                   uint64_t seed) {
+std::vector<size_t> placement_order(const ChargeRecipe& recipe) {
   std::vector<size_t> order(recipe.sizes.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
     return recipe.sizes[a].diameter > recipe.sizes[b].diameter;
   });
+  return order;
+}
+
+Balls place_charge(const ChargeRecipe& recipe, const std::vector<int>& counts, double free_radius,
+                   uint64_t seed) {
+  const std::vector<size_t> order = placement_order(recipe);
   const int n = std::accumulate(counts.begin(), counts.end(), 0);
   Balls balls(n);
   double largest = 0.0;

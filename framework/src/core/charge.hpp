@@ -36,6 +36,11 @@ double ball_count_exact(const ChargeRecipe& recipe, double mill_area);
 // for have the requested mass fractions (largest remainder rounding).
 std::vector<int> ball_counts(const ChargeRecipe& recipe, double mill_area);
 
+// The size classes in the order place_charge places them: largest first, classes of one
+// diameter in the recipe's order. Ball b of the placed charge is of the class that holds it
+// when each class of this order takes its count of balls in turn.
+std::vector<size_t> placement_order(const ChargeRecipe& recipe);
+
 // Places the balls at random without overlap inside a circle of radius `free_radius` [m]
 // about the axis (the space the liner leaves), largest first. Deterministic for a seed.
 // Throws std::runtime_error when they do not fit.

@@ -70,6 +70,7 @@ Engine::Engine(EngineSetup setup)
       grid_(grid_extent(setup, liner_), balls_.size() ? 2.0 * inflated_radius_.maxCoeff() : 1.0) {
   if (!ball_ball_ || (liner_ && !ball_liner_))
     throw std::invalid_argument("the engine needs a contact model for every pair class");
+  if (!setup.materials.empty()) use_materials(setup.materials);
   pair_batch_.history_width = ball_ball_->history_width();
   if (ball_liner_) wall_batch_.history_width = ball_liner_->history_width();
   inverse_mass_ = balls_.mass.inverse();
@@ -303,7 +304,7 @@ template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
   max_overlap_ratio_ = max_ratio;
 
   millsim_contact_batch view = batch.view(elapsed);
-  if (n > 0) ball_ball_->evaluate(view);
+  if (n > 0) evaluate_ball_ball(view);
 
   double* fx = fx_.data();
   double* fy = fy_.data();
@@ -395,7 +396,7 @@ void Engine::ball_liner_forces(double elapsed) {
 
   const size_t n = walls_.size();
   millsim_contact_batch view = batch.view(elapsed);
-  if (n > 0) ball_liner_->evaluate(view);
+  if (n > 0) evaluate_ball_liner(view);
 
   double liner_torque = 0.0; // torque of the liner's forces on the charge about the axis
   double output_sum = 0.0;   // non-finite when any output is
@@ -433,6 +434,44 @@ void Engine::carry_wall_histories(size_t first, size_t old_begin, size_t old_end
       previous_wall_history_.data() + old_begin * width, walls_.size() - first,
       [&](size_t c) { return walls_[first + c].feature; },
       wall_batch_.history.data() + first * width, width);
+}
+
+void Engine::use_materials(const ContactMaterials& m) {
+  const size_t n = m.ball_materials;
+  if (m.ball.size() != static_cast<size_t>(balls_.size()) || m.ball_ball.size() != n * n ||
+      m.ball_shell.size() != n || m.ball_lifter.size() != n ||
+      std::any_of(m.ball.begin(), m.ball.end(), [n](uint8_t a) { return a >= n; }))
+    throw std::invalid_argument("the materials do not fit the balls or their pair tables");
+  std::vector<std::shared_ptr<const ContactModel>> liner_table;
+  for (size_t a = 0; a < n; ++a)
+    liner_table.insert(liner_table.end(), {m.ball_shell[a], m.ball_lifter[a]});
+  for (const auto& model : m.ball_ball)
+    if (model->history_width() != ball_ball_->history_width())
+      throw std::invalid_argument("the ball-ball models of the materials differ in history width");
+  for (const auto& model : liner_table)
+    if (!ball_liner_ || model->history_width() != ball_liner_->history_width())
+      throw std::invalid_argument("the ball-liner models of the materials differ in history width");
+  ball_material_ = m.ball;
+  ball_ball_models_ = PairModels(m.ball_ball, n);
+  ball_liner_models_ = PairModels(liner_table, 2);
+}
+
+void Engine::evaluate_ball_ball(millsim_contact_batch& batch) {
+  if (!ball_ball_models_.several()) return ball_ball_->evaluate(batch);
+  contact_model_.resize(batch.count);
+  for (size_t c = 0; c < batch.count; ++c)
+    contact_model_[c] =
+        ball_ball_models_.model_of(ball_material_[pairs_[c].i], ball_material_[pairs_[c].j]);
+  ball_ball_models_.evaluate(batch, contact_model_.data());
+}
+
+void Engine::evaluate_ball_liner(millsim_contact_batch& batch) {
+  if (!ball_liner_models_.several()) return ball_liner_->evaluate(batch);
+  contact_model_.resize(batch.count);
+  for (size_t c = 0; c < batch.count; ++c)
+    contact_model_[c] = ball_liner_models_.model_of(ball_material_[walls_[c].ball],
+                                                    walls_[c].surface == MILLSIM_SURFACE_LIFTER);
+  ball_liner_models_.evaluate(batch, contact_model_.data());
 }
 
 void Engine::check_law_output(double output_sum, const ContactModel& law,

@@ -10,6 +10,7 @@
 #include "core/energy_ledger.hpp"
 #include "core/liner.hpp"
 #include "core/liner_history.hpp"
+#include "core/pair_models.hpp"
 #include "plugins/contact_model.hpp"
 
 #include <array>
@@ -33,6 +34,10 @@ struct EngineSetup {
   std::vector<millsim_primitive> liner; // closed outline in the mill frame; empty: no walls
   std::shared_ptr<const ContactModel> ball_ball;
   std::shared_ptr<const ContactModel> ball_liner;
+  // Bodies of several materials: each ball's and the model of each pair (its models use the
+  // laws of ball_ball and ball_liner, with other values). Empty: ball_ball and ball_liner
+  // for every contact.
+  ContactMaterials materials;
   double time_step = 1e-5;                   // [s]
   std::array<double, 2> gravity{0.0, -standard_gravity}; // [m/s^2]
   double domain_half_extent = 0.0;           // [m] broad-phase grid; 0: the liner's outer radius
@@ -107,6 +112,11 @@ private:
   void carry_wall_histories(size_t first, size_t old_begin, size_t old_end);
   // Half a kick of the velocities, then with `drift` the drift of the positions by dt.
   void kick(double half_dt, bool drift);
+  // The law evaluation of this step's ball-ball and ball-liner batches: one model, or each
+  // contact's by its bodies' materials.
+  void use_materials(const ContactMaterials& materials);
+  void evaluate_ball_ball(millsim_contact_batch& batch);
+  void evaluate_ball_liner(millsim_contact_batch& batch);
   // Throws InstabilityError when a batch's outputs summed to a non-finite number.
   void check_law_output(double output_sum, const ContactModel& law, const char* pair_class) const;
 
@@ -117,6 +127,11 @@ private:
   std::optional<Liner> liner_;
   std::shared_ptr<const ContactModel> ball_ball_;
   std::shared_ptr<const ContactModel> ball_liner_;
+  // Several materials: each ball's, the models of the pair classes (row: the ball's material;
+  // column: the other ball's, or shell 0 / lifter 1) and the model of each contact of a batch.
+  std::vector<uint8_t> ball_material_;
+  PairModels ball_ball_models_, ball_liner_models_;
+  std::vector<uint8_t> contact_model_;
   double dt_;
   std::array<double, 2> gravity_;
   double mill_omega_ = 0.0;

@@ -16,7 +16,7 @@ toml::table restitution_summary(const std::vector<PairRestitution>& pairs) {
   toml::table t;
   for (const PairRestitution& p : pairs) {
     const RestitutionCalibration& c = p.calibration;
-    t.insert(std::string(impact_pair_name(p.pair)),
+    t.insert(pair_restitution_name(p),
              toml::table{{"law", p.law},
                          {"parameter", c.parameter},
                          {"target", c.target},

@@ -43,6 +43,18 @@ std::string default_problem(const millsim_param_spec& p) {
   return why.str();
 }
 
+// What is wrong with a parameter's ABI 1.3 material flags, or "".
+std::string material_flag_problem(const millsim_param_spec& p) {
+  const uint32_t rules = p.flags & (MILLSIM_PARAM_COMBINE_HARMONIC | MILLSIM_PARAM_COMBINE_GEOMETRIC);
+  if (rules == 0) return {};
+  if (!(p.flags & MILLSIM_PARAM_MATERIAL))
+    return "it has a MILLSIM_PARAM_COMBINE flag without MILLSIM_PARAM_MATERIAL (only a "
+           "material's property combines)";
+  if (rules != MILLSIM_PARAM_COMBINE_HARMONIC && rules != MILLSIM_PARAM_COMBINE_GEOMETRIC)
+    return "it has more than one MILLSIM_PARAM_COMBINE flag";
+  return {};
+}
+
 // What is wrong with a 1.2 contact law's 3D api, or "" (none is fine: the law is 2D only).
 std::string law_3d_problem(const millsim_plugin_manifest& m) {
   if (m.abi_minor < 2 || m.contact_law_3d == nullptr) return {};
@@ -95,9 +107,22 @@ const millsim_contact_law_3d_api* Plugin::contact_law_3d() const {
 }
 
 size_t manifest_size_of_minor(uint32_t abi_minor) {
-  // ABI 1.0 and 1.1 manifests end before the 3D members that 1.2 appended.
-  return abi_minor >= 2 ? sizeof(millsim_plugin_manifest)
+  // ABI 1.0 and 1.1 manifests end before the 3D members that 1.2 appended, 1.2 manifests
+  // before combine_materials (1.3).
+  if (abi_minor >= 3) return sizeof(millsim_plugin_manifest);
+  return abi_minor == 2 ? offsetof(millsim_plugin_manifest, combine_materials)
                         : offsetof(millsim_plugin_manifest, history_spec_3d_size);
+}
+
+uint32_t material_flags(const Plugin& law, const millsim_param_spec& spec) {
+  if (law.manifest().abi_minor < 3) return 0;
+  return spec.flags & (MILLSIM_PARAM_MATERIAL | MILLSIM_PARAM_COMBINE_HARMONIC |
+                       MILLSIM_PARAM_COMBINE_GEOMETRIC);
+}
+
+Plugin::combine_materials_fn Plugin::combine_materials() const {
+  if (kind() != MILLSIM_KIND_CONTACT_LAW || manifest_->abi_minor < 3) return nullptr;
+  return manifest_->combine_materials;
 }
 
 namespace {
@@ -183,7 +208,9 @@ std::string content_problem(const millsim_plugin_manifest* m, const fs::path& pa
   const millsim_param_spec* params = law ? m->contact_law->params : m->geometry->params;
   const size_t n_params = law ? m->contact_law->n_params : m->geometry->n_params;
   for (size_t i = 0; i < n_params; ++i) {
-    if (std::string problem = default_problem(params[i]); !problem.empty()) {
+    std::string problem = default_problem(params[i]);
+    if (problem.empty() && law && m->abi_minor >= 3) problem = material_flag_problem(params[i]);
+    if (!problem.empty()) {
       why << path.string() << ": plugin '" << m->name << "' declares the parameter '"
           << (params[i].name ? params[i].name : "") << "', but " << problem
           << "; fix the default or the bounds in the plugin's params[]";

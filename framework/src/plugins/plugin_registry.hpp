@@ -46,6 +46,10 @@ public:
   // The 3D api of a contact law, or null: a plugin built for ABI 1.0 or 1.1 (whose manifest
   // ends before that member) or one that offers no 3D contacts.
   const millsim_contact_law_3d_api* contact_law_3d() const;
+  // A contact law's combine_materials (ABI 1.3), or null: older plugins, or a law that
+  // combines by its parameters' rules.
+  using combine_materials_fn = decltype(millsim_plugin_manifest::combine_materials);
+  combine_materials_fn combine_materials() const;
 
 private:
   std::shared_ptr<boost::dll::shared_library> library_;
@@ -57,6 +61,10 @@ using PluginHandle = std::shared_ptr<const Plugin>;
 
 // The manifest size a plugin built for ABI 1.`abi_minor` has [bytes].
 size_t manifest_size_of_minor(uint32_t abi_minor);
+
+// The MILLSIM_PARAM_MATERIAL and _COMBINE flags of one of `law`'s parameters (0 for plugins
+// built before ABI 1.3, which have no materials).
+uint32_t material_flags(const Plugin& law, const millsim_param_spec& spec);
 
 // Checks what a library's manifest says about its ABI before anything else is used.
 // Returns an empty string when the manifest is acceptable, else what is wrong and the fix.

@@ -37,6 +37,21 @@ struct OutputOptions {
   bool any() const { return impact_spectra || wear_map || charge_profile || vtk_every > 0.0; }
 };
 
+// A body material, [materials.NAME]: the law parameters flagged MILLSIM_PARAM_MATERIAL that
+// it gives, by name; what it does not give comes from [contact] (or [contact.ball_liner]),
+// else from the law's default. scene/material_pairs.hpp combines two into a pair's values.
+struct MaterialSpec {
+  std::string name;
+  std::map<std::string, double> values;
+};
+
+// [material_pairs.A.B]: law parameters that replace the combined values of the pair A, B
+// (either order), for ball-ball and ball-liner contacts alike.
+struct MaterialPairSpec {
+  size_t a, b; // indices into SceneSpec::materials
+  std::map<std::string, double> values;
+};
+
 // What is simulated: the paper's 2D slice of discs, or spheres in a slab of the mill that is
 // periodic along its axis.
 enum class ModelKind { slice_2d, slab_3d };
@@ -62,6 +77,18 @@ struct SceneSpec {
   double porosity;                 // bed porosity of the real mill, for its ball mass [1]
   PluginChoice contact;            // ball-ball contacts: [contact]
   PluginChoice ball_liner_contact; // ball-liner contacts: [contact.ball_liner] over [contact]
+  // Body materials. materials[0] is the implicit one, named "contact": [contact]'s values
+  // themselves, the material of every body that names none (every scene without
+  // [materials]). [materials.NAME] follow in name order.
+  std::vector<MaterialSpec> materials{{"contact", {}}};
+  std::vector<size_t> size_materials; // per size class of charge.sizes: index into materials
+  size_t shell_material = 0;          // liner.shell_material (or liner.material)
+  size_t lifter_material = 0;         // liner.lifter_material (or liner.material)
+  std::vector<MaterialPairSpec> material_pairs;
+  // The material of size class k (the implicit one where the charge names none).
+  size_t size_material(size_t k) const {
+    return k < size_materials.size() ? size_materials[k] : 0;
+  }
 
   double time_step;       // [s]
   int revolutions;        // measured

@@ -4,6 +4,7 @@
 #include "scene/input_file.hpp"
 #include "scene/scene_include.hpp"
 #include "scene/liner_profile.hpp"
+#include "scene/scene_materials.hpp"
 #include "scene/resource_limits.hpp"
 #include "scene/table_reader.hpp"
 
@@ -32,7 +33,8 @@ constexpr double min_ball_diameter = 1e-5;   // [m]
 // room): every other command runs the nominal scene.
 const std::vector<std::string> known_tables = {"mill",    "liner",     "charge",     "contact",
                                                "run",     "plugins",   "output",     "uncertain",
-                                               "validation", "model"};
+                                               "validation", "model",  "materials",
+                                               "material_pairs"};
 
 const toml::table* sub_table(const toml::table& scene, std::string_view name,
                              const std::string& source) {
@@ -64,7 +66,8 @@ Bounds bounds_of(const millsim_param_spec& spec) {
           (spec.flags & MILLSIM_PARAM_MAX_EXCLUSIVE) != 0};
 }
 
-// One declared parameter of a plugin, read from `table` and checked against its spec.
+} // namespace
+
 double read_param(TableReader& table, const millsim_param_spec& spec) {
   const bool required = (spec.flags & MILLSIM_PARAM_REQUIRED) != 0;
   const auto fallback = required ? std::nullopt : std::optional<double>(spec.default_value);
@@ -75,6 +78,8 @@ double read_param(TableReader& table, const millsim_param_spec& spec) {
   }
   return table.number(spec.name, fallback, bounds_of(spec), spec.unit);
 }
+
+namespace {
 
 PluginHandle load_plugin(TableReader& table, std::string_view selector, const std::string& name,
                          int32_t kind, PluginRegistry& registry) {
@@ -359,6 +364,7 @@ void read_liner(SceneTables& t, const fs::path& base_dir, PluginRegistry& regist
   } else {
     s.liner = read_plugin(liner, "geometry", std::nullopt, MILLSIM_KIND_GEOMETRY, registry);
   }
+  mark_material_keys(liner);
   liner.reject_unknown();
 }
 
@@ -377,6 +383,7 @@ void read_charge(SceneTables& t) {
       throw SceneError(charge.place("sizes"), "charge.sizes",
                        "a ball diameter must be less than half the mill diameter");
   }
+  mark_material_keys(charge);
   charge.reject_unknown();
 }
 
@@ -431,6 +438,7 @@ SceneSpec resolve_scene(const toml::table& scene, const std::string& source,
   read_liner(t, base_dir, registry);
   read_charge(t);
   read_contact(t, registry);
+  read_materials(scene, source, s);
   read_run(t);
   TableReader output = t.reader("output");
   read_output(output, s.output);

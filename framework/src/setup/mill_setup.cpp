@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -21,17 +22,23 @@ namespace millsim {
 
 namespace {
 
-// The model of one pair class, prepared with the values handed to its law.
-std::shared_ptr<const ContactModel> make_model(const SceneSpec& scene, ImpactPair pair,
+// The model of one pair of materials, prepared with the values handed to its law. A refusal
+// names where the pair's values come from: its [material_pairs.A.B], the material that is not
+// [contact]'s, or the law.
+std::shared_ptr<const ContactModel> make_model(const SceneSpec& scene,
+                                               const std::vector<MaterialPair>& pairs, size_t index,
                                                const std::vector<PairRestitution>& restitution) {
-  const bool ball_ball = pair == ImpactPair::ball_ball;
-  const char* table = ball_ball ? "contact" : "contact.ball_liner";
+  const MaterialPair& pair = pairs[index];
   try {
     return std::make_shared<const ContactModel>(
-        (ball_ball ? scene.contact : scene.ball_liner_contact).plugin,
-        law_input(scene, pair, restitution));
+        (pair.liner ? scene.ball_liner_contact : scene.contact).plugin,
+        law_input(pairs, index, restitution));
   } catch (const PluginError& e) {
-    const std::string key = std::string(table) + ".law";
+    std::string key = pair.table + ".law";
+    if (pair.table.starts_with("material_pairs."))
+      key = pair.table;
+    else if (pair.b != 0 || pair.a != 0)
+      key = "materials." + scene.materials[pair.b != 0 ? pair.b : pair.a].name;
     throw SceneError(scene.place(key), key, e.what());
   }
 }
@@ -197,8 +204,7 @@ SceneSpec as_modelled(const SceneSpec& requested) {
   return scene;
 }
 
-TimeStepAdvice time_step_advice(const SceneSpec& scene, const ContactModel& ball_ball,
-                                const ContactModel& ball_liner) {
+TimeStepAdvice time_step_advice(const SceneSpec& scene, const MillContacts& contacts) {
   double d_min = scene.charge.sizes.front().diameter;
   for (const auto& s : scene.charge.sizes)
     d_min = std::min(d_min, s.diameter);
@@ -208,25 +214,78 @@ TimeStepAdvice time_step_advice(const SceneSpec& scene, const ContactModel& ball
   // Tangential mode: 1/m_t = sum over bodies of 1/m + r^2/I = (1 + 1/kappa)/m per ball.
   const double tangential = kappa / (1.0 + kappa);
   const double v = std::sqrt(2.0 * standard_gravity * scene.mill_diameter);
-  const TimeScales pair =
-      checked_time_scales(scene, ball_ball, "contact", 0.5 * m, 0.5 * m * tangential, 0.5 * r, v);
-  const TimeScales wall =
-      checked_time_scales(scene, ball_liner, "contact.ball_liner", m, m * tangential, r, v);
   TimeStepAdvice a{};
-  a.shortest_contact_time = std::min(pair.contact_time, wall.contact_time);
-  a.critical = std::min(pair.critical_time_step, wall.critical_time_step);
+  a.shortest_contact_time = a.critical = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < contacts.pairs.size(); ++k) {
+    const bool liner = contacts.pairs[k].liner;
+    const double m_eff = liner ? m : 0.5 * m;
+    const TimeScales t =
+        checked_time_scales(scene, *contacts.models[k], liner ? "contact.ball_liner" : "contact",
+                            m_eff, m_eff * tangential, liner ? r : 0.5 * r, v);
+    a.shortest_contact_time = std::min(a.shortest_contact_time, t.contact_time);
+    a.critical = std::min(a.critical, t.critical_time_step);
+  }
   a.recommended = a.shortest_contact_time / TimeStepAdvice::steps_per_contact;
   return a;
+}
+
+// The engine's materials for the placed charge, or none when every pair class has one model
+// (every scene without [materials]).
+ContactMaterials engine_materials(const SceneSpec& scene, const MillContacts& contacts,
+                                  const std::vector<int>& counts) {
+  if (contacts.pairs.size() <= 2) return {};
+  const std::vector<size_t> used = ball_materials(scene); // scene material -> engine index
+  const auto engine_index = [&](size_t material) {
+    return static_cast<size_t>(std::find(used.begin(), used.end(), material) - used.begin());
+  };
+  ContactMaterials m;
+  m.ball_materials = used.size();
+  for (const size_t k : placement_order(scene.charge))
+    m.ball.insert(m.ball.end(), static_cast<size_t>(counts[k]),
+                  static_cast<uint8_t>(engine_index(scene.size_material(k))));
+  m.ball_ball.resize(used.size() * used.size());
+  m.ball_shell.resize(used.size());
+  m.ball_lifter.resize(used.size());
+  for (size_t p = 0; p < contacts.pairs.size(); ++p) {
+    const MaterialPair& pair = contacts.pairs[p];
+    const size_t a = engine_index(pair.a);
+    if (!pair.liner) {
+      const size_t b = engine_index(pair.b);
+      m.ball_ball[a * used.size() + b] = m.ball_ball[b * used.size() + a] = contacts.models[p];
+    } else {
+      if (pair.b == scene.shell_material) m.ball_shell[a] = contacts.models[p];
+      if (pair.b == scene.lifter_material) m.ball_lifter[a] = contacts.models[p];
+    }
+  }
+  return m;
+}
+
+// A slab runs one model per pair class: refuses a scene whose bodies meet as more pairs.
+void require_one_material_pair_each(const SceneSpec& scene, const MillContacts& contacts) {
+  if (contacts.pairs.size() <= 2) return;
+  const std::string key = ball_materials(scene).size() > 1 ? "charge.size_materials"
+                          : scene.lifter_material != scene.shell_material ? "liner.lifter_material"
+                                                                          : "materials";
+  throw SceneError(scene.place(key), key,
+                   fmt::format("model.kind = \"slab_3d\" runs one material per pair class, but "
+                               "this scene's bodies meet as {} pairs of materials; give the balls "
+                               "one material and the shell and lifters one, or use "
+                               "model.kind = \"slice_2d\"",
+                               contacts.pairs.size()));
 }
 
 } // namespace
 
 MillContacts prepare_contacts(const SceneSpec& scene) {
   MillContacts c;
-  c.restitution = realise_restitution(scene);
-  c.ball_ball = make_model(scene, ImpactPair::ball_ball, c.restitution);
-  c.ball_liner = make_model(scene, ImpactPair::ball_liner, c.restitution);
-  c.time_steps = time_step_advice(scene, *c.ball_ball, *c.ball_liner);
+  c.pairs = material_pairs(scene);
+  c.restitution = realise_restitution(scene, c.pairs);
+  for (size_t p = 0; p < c.pairs.size(); ++p) {
+    c.models.push_back(make_model(scene, c.pairs, p, c.restitution));
+    auto& first = c.pairs[p].liner ? c.ball_liner : c.ball_ball;
+    if (!first) first = c.models.back();
+  }
+  c.time_steps = time_step_advice(scene, c);
   return c;
 }
 
@@ -283,6 +342,7 @@ MillModel build_mill(const SceneSpec& requested, MillContacts contacts) {
                                  liner_name, crossing->first, crossing->second));
   }
   if (scene.model == ModelKind::slab_3d) {
+    require_one_material_pair_each(scene, contacts);
     build_slab(scene, slab_ball_counts(scene, mill_area), free_radius, std::move(contacts), model);
     return model;
   }
@@ -293,6 +353,7 @@ MillModel build_mill(const SceneSpec& requested, MillContacts contacts) {
   } catch (const std::runtime_error& e) {
     throw SceneError(scene.place("charge.filling"), "charge.filling", e.what());
   }
+  model.setup.materials = engine_materials(scene, contacts, model.ball_counts);
   model.setup.ball_ball = std::move(contacts.ball_ball);
   model.setup.ball_liner = std::move(contacts.ball_liner);
   model.setup.time_step = scene.time_step;

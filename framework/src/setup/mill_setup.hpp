@@ -25,17 +25,23 @@ struct TimeStepAdvice {
 // scene's, with a calibrated input in place of a flagged restitution), and the time steps
 // they allow.
 struct MillContacts {
+  // The scene's pairs of materials (material_pairs()) and the model of each, in that order.
+  // A scene without [materials] has two: ball-ball and ball-liner.
+  std::vector<MaterialPair> pairs;
+  std::vector<std::shared_ptr<const ContactModel>> models;
+  // The first ball-ball and the first ball-liner model: the pair classes' models when the
+  // bodies are of one material each way, and the laws that single-contact checks read.
   std::shared_ptr<const ContactModel> ball_ball;
   std::shared_ptr<const ContactModel> ball_liner;
-  std::vector<PairRestitution> restitution; // start-up calibration, per pair class
-  // Time scales of the ball-ball law for the scene's lightest ball against another and of the
-  // ball-liner law for that ball against the liner, at the speed of a ball falling across the
-  // mill, sqrt(2 g D).
+  std::vector<PairRestitution> restitution; // start-up calibration, per pair of materials
+  // Time scales of every ball-ball model for the scene's lightest ball against another and of
+  // every ball-liner model for that ball against the liner, at the speed of a ball falling
+  // across the mill, sqrt(2 g D): the shortest and the smallest.
   TimeStepAdvice time_steps;
 };
 
-// Calibrates the scene's flagged restitutions (realise_restitution), prepares the two models
-// and reads their time scales. Throws SceneError naming the key when a law refuses its values,
+// Calibrates the scene's flagged restitutions (realise_restitution), prepares a model per pair
+// of materials and reads their time scales. Throws SceneError naming the key when a law refuses its values,
 // a restitution cannot be realised or a law's time scales are not positive finite numbers.
 MillContacts prepare_contacts(const SceneSpec& scene);
 
