@@ -64,6 +64,10 @@ INSTANTIATE_TEST_SUITE_P(
                               "plugin 'default_outside_bounds' declares the parameter "
                               "'restitution', but its default 1.5 lies outside its own bounds "
                               "(0, 1]; fix the default or the bounds"},
+                      Refusal{"combine_without_material",
+                              "plugin 'combine_without_material' declares the parameter "
+                              "'normal_stiffness', but it has a MILLSIM_PARAM_COMBINE flag "
+                              "without MILLSIM_PARAM_MATERIAL"},
                       Refusal{"misnamed", "rename the file or the plugin"}),
     [](const auto& p) { return p.param.plugin; });
 

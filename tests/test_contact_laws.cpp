@@ -98,6 +98,7 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"no_manifest/no_manifest.so", "loads"},
         BrokenCase{"misnamed/misnamed.so", "loads"},
         BrokenCase{"default_outside_bounds/default_outside_bounds.so", "loads"},
+        BrokenCase{"combine_without_material/combine_without_material.so", "loads"},
         BrokenCase{"throwing_prepare/throwing_prepare.so", "prepare accepts the defaults"},
         BrokenCase{"nan_forces/nan_forces.so", "finite outputs at extreme overlaps"},
         BrokenCase{"history_overrun/history_overrun.so", "history stays within its declared width"},

@@ -15,7 +15,7 @@ endfunction()
 
 set(cases wrong_abi_major newer_abi_minor wrong_struct_size no_manifest throwing_prepare
           nan_forces default_outside_bounds misnamed history_overrun energy_creating
-          wrong_3d_parity)
+          wrong_3d_parity combine_without_material)
 set(MILLSIM_BROKEN_PLUGIN_TARGETS broken_twin_a broken_twin_b)
 foreach(case IN LISTS cases)
   millsim_broken_plugin(broken_${case} ${case} ${case})
