@@ -10,6 +10,7 @@
 #include "observe/wear_map.hpp"
 #include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
+#include "turning_mill.hpp"
 
 #include <benchmark/benchmark.h>
 #include <fmt/core.h>
@@ -19,7 +20,6 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <numbers>
 #include <numeric>
 #include <optional>
 #include <vector>
@@ -49,13 +49,7 @@ std::unique_ptr<millsim::Engine> turning_standard_mill(bool builtin_law) {
         std::make_shared<millsim::ContactModel>(law, scene.ball_liner_contact.values);
   }
   auto e = std::make_unique<millsim::Engine>(model.setup);
-  const auto settle = static_cast<long>(scene.settle_time / scene.time_step);
-  for (long k = 0; k < settle; ++k)
-    e->step();
-  e->set_mill_speed(model.schedule.mill_omega);
-  const double half_turn = std::numbers::pi / model.schedule.mill_omega;
-  for (long k = 0; k < static_cast<long>(half_turn / scene.time_step); ++k)
-    e->step();
+  millsim_bench::settle_and_turn_half(*e, scene, model.schedule.mill_omega);
   return e;
 }
 

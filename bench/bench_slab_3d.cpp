@@ -5,11 +5,11 @@
 #include "core3d/engine_3d.hpp"
 #include "scene/scene_reader.hpp"
 #include "setup/mill_setup.hpp"
+#include "turning_mill.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <memory>
-#include <numbers>
 
 namespace {
 
@@ -17,13 +17,7 @@ std::unique_ptr<millsim::Engine3d> turning_slab() {
   const auto scene = millsim::load_scene(MILLSIM_SOURCE_DIR "/examples/scenes/standard_slab_3d.toml", {});
   const auto model = millsim::build_mill(scene);
   auto e = std::make_unique<millsim::Engine3d>(*model.setup_3d);
-  const auto settle = static_cast<long>(scene.settle_time / scene.time_step);
-  for (long k = 0; k < settle; ++k)
-    e->step();
-  e->set_mill_speed(model.schedule.mill_omega);
-  const double half_turn = std::numbers::pi / model.schedule.mill_omega;
-  for (long k = 0; k < static_cast<long>(half_turn / scene.time_step); ++k)
-    e->step();
+  millsim_bench::settle_and_turn_half(*e, scene, model.schedule.mill_omega);
   return e;
 }
 

@@ -56,7 +56,8 @@ millsim_room(io SOURCES src/io/atomic_file.cpp src/io/number_text.cpp PRIVATE fm
 # The engine: balls, liner, contact detection, forces, integration, the energy ledger.
 millsim_room(core
   SOURCES src/core/outline.cpp src/core/liner.cpp src/core/outline_check.cpp src/core/cell_grid.cpp
-          src/core/engine.cpp src/core/charge.cpp src/core/run_schedule.cpp src/core/energy_watch.cpp
+          src/core/engine.cpp src/core/instability.cpp src/core/charge.cpp src/core/run_schedule.cpp
+          src/core/energy_watch.cpp
   ROOMS plugins stats
   PUBLIC Eigen3::Eigen)
 

@@ -133,6 +133,55 @@ struct Drive3d {
   int sliding = 0;
 };
 
+// Where the 3D contact along t (a) departs from the 2D law's (flat) at step s; empty if nowhere.
+std::string planar_gap(int s, const ContactBatchBuffer& flat, const Batch3d& a, const Vector3d& t,
+                       const Vector3d& w) {
+  const double scale = std::abs(flat.force_normal[0]) + std::abs(flat.force_tangential[0]);
+  const double work_scale = 1e-6 * scale + std::abs(flat.work_normal_damping[0]) +
+                            std::abs(flat.work_tangential_damping[0]) +
+                            std::abs(flat.work_friction_slip[0]);
+  const double gap_force = std::max(std::abs(a.force_normal[0] - flat.force_normal[0]),
+                                    (a.force(0) - flat.force_tangential[0] * t).norm());
+  const double gap_torque = (a.rolling(0) - flat.torque_rolling[0] * w).norm();
+  const double gap_work = std::abs(a.work_normal[0] - flat.work_normal_damping[0]) +
+                          std::abs(a.work_tangential[0] - flat.work_tangential_damping[0]) +
+                          std::abs(a.work_slip[0] - flat.work_friction_slip[0]);
+  if (!(gap_force > 1e-9 * scale || gap_torque > 1e-9 * scale * radius ||
+        gap_work > 1e-9 * work_scale))
+    return {};
+  return fmt::format("step {}: 2D F_n {:.10g} N, F_t {:.10g} N, torque {:.10g} N m; "
+                     "3D along t: F_n {:.10g} N, F_t.t {:.10g} N, torque.(n x t) "
+                     "{:.10g} N m (works differ by {:.3g} J)",
+                     s, flat.force_normal[0], flat.force_tangential[0], flat.torque_rolling[0],
+                     a.force_normal[0], a.force(0).dot(t), a.rolling(0).dot(w), gap_work);
+}
+
+// Where the contact seen from j (c) is not the one seen from i (b) mirrored, forces, torques
+// and histories with their declared parities, at step s; empty if nowhere.
+std::string swap_gap(int s, const millsim_contact_law_3d_api& api, const Batch3d& b,
+                     const Batch3d& c, const std::vector<double>& history_b,
+                     const std::vector<double>& history_c) {
+  const double fn = b.force_normal[0];
+  const Vector3d ft = b.force(0);
+  if (c.force_normal[0] != fn || c.force(0) != -ft || c.rolling(0) != -b.rolling(0))
+    return fmt::format("step {}: seen from j F_n {:.17g}, F_t ({:.17g}, {:.17g}, {:.17g}); "
+                       "from i {:.17g}, ({:.17g}, {:.17g}, {:.17g}); or the torques differ",
+                       s, c.force_normal[0], c.force(0).x(), c.force(0).y(), c.force(0).z(), fn,
+                       ft.x(), ft.y(), ft.z());
+  size_t slot = 0;
+  for (size_t h = 0; h < api.n_history; ++h) {
+    const size_t doubles = api.history[h].kind == MILLSIM_HISTORY_TANGENT_VECTOR ? 3 : 1;
+    for (size_t k = slot; k < slot + doubles; ++k)
+      if (history_c[k] != api.history[h].parity * history_b[k])
+        return fmt::format("step {}: 3D history '{}' (double {}) is {:.17g} seen from j, "
+                           "{:.17g} from i (declared parity {:+d})",
+                           s, api.history[h].name, k - slot, history_c[k], history_b[k],
+                           api.history[h].parity);
+    slot += doubles;
+  }
+  return {};
+}
+
 // The driven contact of the 2D suite, in a tilted frame (n, t), evaluated three ways: as the
 // 2D law sees it (2D), as a 3D contact along t (A), and with a twist about n from i (B) and
 // from j (C).
@@ -178,28 +227,7 @@ Drive3d drive(const Model& law, double mu) {
     b.evaluate(*law, dt, history_b.data(), width);
     c.evaluate(*law, dt, history_c.data(), width);
 
-    if (f.planar.empty()) {
-      const double scale = std::abs(flat.force_normal[0]) + std::abs(flat.force_tangential[0]);
-      const double work_scale = 1e-6 * scale + std::abs(flat.work_normal_damping[0]) +
-                                std::abs(flat.work_tangential_damping[0]) +
-                                std::abs(flat.work_friction_slip[0]);
-      const double gap_force =
-          std::max(std::abs(a.force_normal[0] - flat.force_normal[0]),
-                   (a.force(0) - flat.force_tangential[0] * t).norm());
-      const double gap_torque = (a.rolling(0) - flat.torque_rolling[0] * w).norm();
-      const double gap_work =
-          std::abs(a.work_normal[0] - flat.work_normal_damping[0]) +
-          std::abs(a.work_tangential[0] - flat.work_tangential_damping[0]) +
-          std::abs(a.work_slip[0] - flat.work_friction_slip[0]);
-      if (gap_force > 1e-9 * scale || gap_torque > 1e-9 * scale * radius ||
-          gap_work > 1e-9 * work_scale)
-        f.planar = fmt::format("step {}: 2D F_n {:.10g} N, F_t {:.10g} N, torque {:.10g} N m; "
-                               "3D along t: F_n {:.10g} N, F_t.t {:.10g} N, torque.(n x t) "
-                               "{:.10g} N m (works differ by {:.3g} J)",
-                               s, flat.force_normal[0], flat.force_tangential[0],
-                               flat.torque_rolling[0], a.force_normal[0], a.force(0).dot(t),
-                               a.rolling(0).dot(w), gap_work);
-    }
+    if (f.planar.empty()) f.planar = planar_gap(s, flat, a, t, w);
     const double fn = b.force_normal[0];
     const Vector3d ft = b.force(0);
     if (f.cap.empty()) {
@@ -209,24 +237,7 @@ Drive3d drive(const Model& law, double mu) {
         f.cap = fmt::format("step {}: F_t has {:.3g} N along the normal", s, ft.dot(n));
     }
     if (fn > 0.0 && ft.norm() >= mu * fn * (1.0 - 1e-9)) ++f.sliding;
-    if (f.swap.empty()) {
-      if (c.force_normal[0] != fn || c.force(0) != -ft || c.rolling(0) != -b.rolling(0))
-        f.swap = fmt::format("step {}: seen from j F_n {:.17g}, F_t ({:.17g}, {:.17g}, {:.17g}); "
-                             "from i {:.17g}, ({:.17g}, {:.17g}, {:.17g}); or the torques differ",
-                             s, c.force_normal[0], c.force(0).x(), c.force(0).y(), c.force(0).z(),
-                             fn, ft.x(), ft.y(), ft.z());
-      size_t slot = 0;
-      for (size_t h = 0; h < api->n_history && f.swap.empty(); ++h) {
-        const size_t doubles = api->history[h].kind == MILLSIM_HISTORY_TANGENT_VECTOR ? 3 : 1;
-        for (size_t k = slot; k < slot + doubles && f.swap.empty(); ++k)
-          if (history_c[k] != api->history[h].parity * history_b[k])
-            f.swap = fmt::format("step {}: 3D history '{}' (double {}) is {:.17g} seen from j, "
-                                 "{:.17g} from i (declared parity {:+d})",
-                                 s, api->history[h].name, k - slot, history_c[k], history_b[k],
-                                 api->history[h].parity);
-        slot += doubles;
-      }
-    }
+    if (f.swap.empty()) f.swap = swap_gap(s, *api, b, c, history_b, history_c);
     for (const double work : {b.work_normal[0], b.work_tangential[0], b.work_slip[0]})
       if (f.work.empty() && work < -1e-18)
         f.work = fmt::format("step {}: dissipated work {:.3g} J", s, work);

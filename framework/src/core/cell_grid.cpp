@@ -1,5 +1,7 @@
 #include "core/cell_grid.hpp"
 
+#include "core/cell_sort.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,21 +34,9 @@ void CellGrid::overlapping_pairs(const double* x, const double* y, const double*
   out.clear();
   const size_t cells = static_cast<size_t>(cells_per_side_) * cells_per_side_;
   cell_of_ball_.resize(n);
-  cell_start_.assign(cells + 1, 0);
-  for (size_t b = 0; b < n; ++b) {
-    const uint32_t c = cell_coordinate(y[b]) * cells_per_side_ + cell_coordinate(x[b]);
-    cell_of_ball_[b] = c;
-    ++cell_start_[c + 1];
-  }
-  for (size_t c = 0; c < cells; ++c)
-    cell_start_[c + 1] += cell_start_[c];
-  balls_by_cell_.resize(n);
-  for (size_t b = 0; b < n; ++b) { // counting sort keeps ball order inside each cell
-    balls_by_cell_[cell_start_[cell_of_ball_[b]]++] = static_cast<uint32_t>(b);
-  }
-  for (size_t c = cells; c > 0; --c)
-    cell_start_[c] = cell_start_[c - 1];
-  cell_start_[0] = 0;
+  for (size_t b = 0; b < n; ++b)
+    cell_of_ball_[b] = cell_coordinate(y[b]) * cells_per_side_ + cell_coordinate(x[b]);
+  sort_by_cell(cell_of_ball_, cells, cell_start_, balls_by_cell_);
 
   // The three cells of a row of the neighbourhood are adjacent in balls_by_cell_, so each row
   // is one range. Candidates are collected without a branch on the distance test (a branch
@@ -68,15 +58,7 @@ void CellGrid::overlapping_pairs(const double* x, const double* y, const double*
         count += static_cast<size_t>(j > i) & static_cast<size_t>(overlap(x, y, radius, i, j));
       }
     }
-    for (size_t a = 1; a < count; ++a) {
-      const uint32_t j = found[a];
-      size_t b = a;
-      for (; b > 0 && found[b - 1] > j; --b)
-        found[b] = found[b - 1];
-      found[b] = j;
-    }
-    for (size_t a = 0; a < count; ++a)
-      out.push_back({i, found[a]});
+    append_sorted_pairs(i, found, count, out);
   }
 }
 

@@ -5,9 +5,8 @@
 // become non-finite.
 //
 // One watch serves both engines (EnergyWatchOf<Engine>, EnergyWatchOf<Engine3d>); what
-// differs between them it asks of three functions found next to the engine's type:
-// watch_gravity(engine) [m/s^2], watch_container_radius(engine) [m] and
-// watch_fastest_ball(engine, index) [m/s].
+// differs between them it asks of two functions found next to the engine's type:
+// watch_gravity(engine) [m/s^2] and watch_fastest_ball(engine, index) [m/s].
 #pragma once
 
 #include "core/engine.hpp"
@@ -22,9 +21,15 @@ namespace millsim {
 
 // The 2D engine's answers (energy_watch.cpp).
 double watch_gravity(const Engine& engine);
-// Half the largest extent of the container: the liner's inner radius, or the balls' reach.
-double watch_container_radius(const Engine& engine);
 double watch_fastest_ball(const Engine& engine, Eigen::Index& index);
+
+// Half the largest extent of the container, for either engine: the liner's inner radius, or
+// the balls' reach in the cross-section.
+template <class E> double watch_container_radius(const E& engine) {
+  if (const Liner* liner = engine.liner()) return liner->inner_radius();
+  const auto& b = engine.balls();
+  return (b.x.square() + b.y.square()).sqrt().maxCoeff() + b.radius.maxCoeff();
+}
 
 struct EnergyWatchTolerance {
   // Growth beyond this fraction of the energy scale stops the run. The scale is the charge

@@ -1,9 +1,11 @@
 #include "core/engine.hpp"
 
+#include "core/verlet_list.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace millsim {
 
@@ -15,16 +17,6 @@ double grid_extent(const EngineSetup& s, const std::optional<Liner>& liner) {
   throw std::invalid_argument("an engine without a liner needs domain_half_extent");
 }
 
-// Verlet skin as a fraction of the smallest radius: wide enough that the list lasts tens of
-// steps at mill speeds, narrow enough that it holds few pairs that are not in contact. On
-// the standard scene 0.2, 0.35, 0.4 and 0.5 cost within 3 % of each other per step (0.35-0.5
-// slightly less: a pair that does not touch costs only its distance test).
-constexpr double skin_fraction = 0.4;
-
-double skin_of(const Balls& b) {
-  return b.size() ? skin_fraction * b.radius.minCoeff() : 0.0;
-}
-
 // How much closer than a ball's radius a primitive must be to be one of the ball's wall
 // candidates, in skins. Between two builds of the wall list a ball moves less than one skin in
 // the lab (the list is never older than the Verlet list, and the ball stays within half a
@@ -32,31 +24,9 @@ double skin_of(const Balls& b) {
 // outer radius: less than 1.5 skins in the mill frame.
 constexpr double wall_margin_skins = 2.0;
 
-// Carries a contact's history row over from last step (`from`), or zeroes it for a new
-// contact (`from` null). The common widths are written out: for one or two doubles a
-// memmove or memset call costs more than the copy.
-inline void carry_history(const double* from, double* to, size_t width) {
-  switch (width) {
-  case 0:
-    return;
-  case 1:
-    to[0] = from ? from[0] : 0.0;
-    return;
-  case 2:
-    to[0] = from ? from[0] : 0.0;
-    to[1] = from ? from[1] : 0.0;
-    return;
-  default:
-    if (from)
-      std::copy_n(from, width, to);
-    else
-      std::fill_n(to, width, 0.0);
-  }
-}
-
 std::optional<Liner> make_liner(const std::vector<millsim_primitive>& outline, const Balls& b) {
   if (outline.empty()) return std::nullopt;
-  return Liner(outline, b.size() ? b.radius.maxCoeff() + wall_margin_skins * skin_of(b) : 0.0);
+  return Liner(outline, b.size() ? b.radius.maxCoeff() + wall_margin_skins * verlet_skin(b) : 0.0);
 }
 
 } // namespace
@@ -65,7 +35,7 @@ Engine::Engine(EngineSetup setup)
     : balls_(std::move(setup.balls)), liner_(make_liner(setup.liner, balls_)),
       ball_ball_(std::move(setup.ball_ball)), ball_liner_(std::move(setup.ball_liner)),
       dt_(setup.time_step), gravity_(setup.gravity),
-      escape_radius_(1.5 * grid_extent(setup, liner_)), skin_(skin_of(balls_)),
+      escape_radius_(1.5 * grid_extent(setup, liner_)), skin_(verlet_skin(balls_)),
       inflated_radius_(balls_.radius + 0.5 * skin_),
       grid_(grid_extent(setup, liner_), balls_.size() ? 2.0 * inflated_radius_.maxCoeff() : 1.0) {
   if (!ball_ball_ || (liner_ && !ball_liner_))
@@ -151,9 +121,7 @@ void Engine::compute_forces(double elapsed) {
 
 bool Engine::neighbours_stale() const {
   if (x_at_build_.size() != balls_.size()) return true;
-  const double limit = 0.25 * skin_ * skin_; // (skin / 2)^2
-  // maxCoeff() is vectorised, any() of the comparison is not.
-  return ((balls_.x - x_at_build_).square() + (balls_.y - y_at_build_).square()).maxCoeff() > limit;
+  return moved_half_skin(skin_, balls_.x - x_at_build_, balls_.y - y_at_build_);
 }
 
 void Engine::build_neighbours() {
@@ -172,20 +140,8 @@ void Engine::build_neighbours() {
     const double reach = b.radius[i] + b.radius[j];
     neighbour_reach_squared_[k] = reach * reach;
   }
-  // Each listed pair keeps its contact's history in its own row while the list lasts; the
-  // rows start from last step's contacts, found by a merge (both lists are sorted by (i, j)).
-  const size_t width = pair_batch_.history_width;
-  neighbour_history_.resize(neighbours_.size() * width);
-  size_t old = 0;
-  for (size_t k = 0; k < neighbours_.size(); ++k) {
-    const BallPair p = neighbours_[k];
-    while (old < previous_pairs_.size() && (previous_pairs_[old].i < p.i ||
-                                            (previous_pairs_[old].i == p.i && previous_pairs_[old].j < p.j)))
-      ++old;
-    const bool persists = old < previous_pairs_.size() && previous_pairs_[old] == p;
-    carry_history(persists ? previous_pair_history_.data() + old * width : nullptr,
-                  neighbour_history_.data() + k * width, width);
-  }
+  carry_pair_histories(neighbours_, previous_pairs_, previous_pair_history_.data(),
+                       pair_batch_.history_width, neighbour_history_);
 }
 
 bool Engine::wall_list_turned() const {
@@ -224,24 +180,30 @@ void Engine::ball_ball_forces(double elapsed) {
 }
 
 template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
-  // Raw pointers and local accumulators: the compiler cannot keep a member or an Eigen
-  // array's element in a register across the stores into the batch's double arrays.
-  const Balls& b = balls_;
-  const double* x = b.x.data();
-  const double* y = b.y.data();
-  const double* vx = b.vx.data();
-  const double* vy = b.vy.data();
-  const double* omega = b.omega.data();
-  const double* radius = b.radius.data();
+  const size_t n = select_touching_pairs<Width>();
+  fill_pair_batch<Width>(n);
+  millsim_contact_batch view = pair_batch_.view(elapsed);
+  if (n > 0) ball_ball_->evaluate(view);
+  apply_pair_forces<Width>(view);
+  std::swap(previous_pairs_, pairs_);
+  previous_pair_history_.swap(pair_batch_.history);
+}
+
+// The three passes below take raw pointers and local accumulators: the compiler cannot keep
+// a member or an Eigen array's element in a register across the stores into the batch's
+// double arrays.
+
+// Which listed pairs touch: the slot is always written and the count only advances on a
+// contact (about half touch, so a branch would often be mispredicted). A pair that does not
+// touch forgets its history.
+template <size_t Width> size_t Engine::select_touching_pairs() {
+  const double* x = balls_.x.data();
+  const double* y = balls_.y.data();
   const BallPair* listed_pairs = neighbours_.data();
   const size_t listed = neighbours_.size();
   const size_t width = Width == any_width ? pair_batch_.history_width : Width;
   const double* reach_squared = neighbour_reach_squared_.data();
   double* listed_history = neighbour_history_.data();
-
-  // Which listed pairs touch: the slot is always written and the count only advances on a
-  // contact (about half touch, so a branch would often be mispredicted). A pair that does
-  // not touch forgets its history.
   contact_slots_.resize(listed);
   uint32_t* slot = contact_slots_.data();
   size_t n = 0;
@@ -256,7 +218,23 @@ template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
     double* row = listed_history + k * width;
     carry_history(touching ? row : nullptr, row, width); // kept, or zeroed
   }
+  return n;
+}
 
+// The n contacts in list order, which is (i, j) order: the law's inputs and the history rows
+// of the listed pairs.
+template <size_t Width> void Engine::fill_pair_batch(size_t n) {
+  const Balls& b = balls_;
+  const double* x = b.x.data();
+  const double* y = b.y.data();
+  const double* vx = b.vx.data();
+  const double* vy = b.vy.data();
+  const double* omega = b.omega.data();
+  const double* radius = b.radius.data();
+  const BallPair* listed_pairs = neighbours_.data();
+  const uint32_t* slot = contact_slots_.data();
+  const size_t width = Width == any_width ? pair_batch_.history_width : Width;
+  const double* listed_history = neighbour_history_.data();
   pairs_.resize(n);
   pair_nx_.resize(n);
   pair_ny_.resize(n);
@@ -270,8 +248,6 @@ template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
   double* m_eff = batch.m_eff.data();
   double* history = batch.history.data();
   double max_ratio = max_overlap_ratio_;
-  // The contacts in list order, which is (i, j) order: the law's inputs and the history
-  // rows of the listed pairs.
   for (size_t c = 0; c < n; ++c) {
     const uint32_t k = slot[c];
     const BallPair p = listed_pairs[k];
@@ -301,10 +277,17 @@ template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
     carry_history(listed_history + k * width, history + c * width, width);
   }
   max_overlap_ratio_ = max_ratio;
+}
 
-  millsim_contact_batch view = batch.view(elapsed);
-  if (n > 0) ball_ball_->evaluate(view);
-
+// The law's outputs onto the balls' forces and torques and the ledger; each contact's history
+// back into its listed pair's row.
+template <size_t Width> void Engine::apply_pair_forces(millsim_contact_batch view) {
+  const size_t n = view.count;
+  const double* radius = balls_.radius.data();
+  const uint32_t* slot = contact_slots_.data();
+  const size_t width = Width == any_width ? pair_batch_.history_width : Width;
+  const double* history = view.history;
+  double* listed_history = neighbour_history_.data();
   double* fx = fx_.data();
   double* fy = fy_.data();
   double* torque = torque_.data();
@@ -339,9 +322,7 @@ template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
   ledger[normal_damping] = normal;
   ledger[tangential_damping] = tangential;
   ledger[friction_slip] = slip;
-  check_law_output(output_sum, *ball_ball_, "ball-ball");
-  std::swap(previous_pairs_, pairs_);
-  previous_pair_history_.swap(batch.history);
+  check_law_output(output_sum, *ball_ball_, "ball-ball", time_, "force()");
 }
 
 void Engine::ball_liner_forces(double elapsed) {
@@ -363,11 +344,8 @@ void Engine::ball_liner_forces(double elapsed) {
     liner_->touches_among({wall_candidates_.data() + wall_candidate_start_[w],
                            wall_candidate_start_[w + 1] - wall_candidate_start_[w]},
                           mx, my, ri, touches_);
-    while (old_begin < previous_walls_.size() && previous_walls_[old_begin].ball < i)
-      ++old_begin;
-    size_t old_end = old_begin;
-    while (old_end < previous_walls_.size() && previous_walls_[old_end].ball == i)
-      ++old_end;
+    size_t old_end = 0;
+    std::tie(old_begin, old_end) = contacts_of_ball(previous_walls_, i, old_begin);
     if (touches_.empty()) continue;
     const size_t first = walls_.size();
     batch.resize(first + touches_.size());
@@ -409,15 +387,10 @@ void Engine::ball_liner_forces(double elapsed) {
     fy_[w.ball] += fy;
     torque_[w.ball] += -b.radius[w.ball] * ft + batch.torque_rolling[c];
     liner_torque += w.cx * fy - w.cy * fx + batch.torque_rolling[c];
-    auto& ledger =
-        ledger_.dissipated[w.surface == MILLSIM_SURFACE_LIFTER ? ball_lifter : ball_shell];
-    ledger[normal_damping] += batch.work_normal_damping[c];
-    ledger[tangential_damping] += batch.work_tangential_damping[c];
-    ledger[friction_slip] += batch.work_friction_slip[c];
-    output_sum += fn + ft + batch.torque_rolling[c] + batch.work_normal_damping[c] +
-                  batch.work_tangential_damping[c] + batch.work_friction_slip[c];
+    batch.book_work(c, ledger_.dissipated[liner_pair_class(w.surface)]);
+    output_sum += batch.output_sum(c);
   }
-  check_law_output(output_sum, *ball_liner_, "ball-liner");
+  check_law_output(output_sum, *ball_liner_, "ball-liner", time_, "force()");
   ledger_.liner_work += mill_omega_ * liner_torque * elapsed;
   std::swap(previous_walls_, walls_);
   previous_wall_history_.swap(batch.history);
@@ -433,16 +406,6 @@ void Engine::carry_wall_histories(size_t first, size_t old_begin, size_t old_end
       previous_wall_history_.data() + old_begin * width, walls_.size() - first,
       [&](size_t c) { return walls_[first + c].feature; },
       wall_batch_.history.data() + first * width, width);
-}
-
-void Engine::check_law_output(double output_sum, const ContactModel& law,
-                              const char* pair_class) const {
-  if (std::isfinite(output_sum)) return;
-  std::ostringstream why;
-  why << "the contact law '" << law.plugin().name() << "' (" << law.plugin().path().string()
-      << ") returned a non-finite force, torque or work for a " << pair_class
-      << " contact at t = " << time_ << " s; the law is broken, fix its force()";
-  throw InstabilityError(why.str());
 }
 
 double Engine::kinetic_energy() const {
@@ -554,27 +517,9 @@ double Engine::take_max_overlap_ratio() {
 }
 
 std::string Engine::instability() const {
-  std::ostringstream why;
-  for (Eigen::Index i = 0; i < balls_.size(); ++i) {
-    const double values[] = {balls_.x[i], balls_.y[i], balls_.vx[i], balls_.vy[i], balls_.omega[i]};
-    for (const double v : values) {
-      if (!std::isfinite(v)) {
-        why << "ball " << i << " has a non-finite position or velocity at t = " << time_ << " s";
-        return why.str();
-      }
-    }
-    if (std::hypot(balls_.x[i], balls_.y[i]) > escape_radius_) {
-      why << "ball " << i << " left the mill at t = " << time_ << " s (at "
-          << std::hypot(balls_.x[i], balls_.y[i]) << " m from the axis)";
-      return why.str();
-    }
-  }
-  if (max_overlap_ratio_ > 0.5) {
-    why << "an overlap reached " << max_overlap_ratio_ << " of a ball radius by t = " << time_
-        << " s: the contacts are too soft or the time step too large";
-    return why.str();
-  }
-  return {};
+  const Balls& b = balls_;
+  return state_instability({&b.x, &b.y, &b.vx, &b.vy, &b.omega}, b.x, b.y, escape_radius_,
+                           max_overlap_ratio_, time_);
 }
 
 } // namespace millsim

@@ -8,6 +8,7 @@
 #include "core/contact_batch_buffer.hpp"
 #include "core/contact_observer.hpp"
 #include "core/energy_ledger.hpp"
+#include "core/instability.hpp"
 #include "core/liner.hpp"
 #include "core/liner_history.hpp"
 #include "plugins/contact_model.hpp"
@@ -21,12 +22,6 @@
 #include <vector>
 
 namespace millsim {
-
-// The state blew up or a plugin produced non-finite numbers: the run cannot go on.
-class InstabilityError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
 
 struct EngineSetup {
   Balls balls;
@@ -101,14 +96,17 @@ private:
   // for the common widths (any_width: read from the batch).
   static constexpr size_t any_width = SIZE_MAX;
   template <size_t Width> void ball_ball_forces_of_width(double elapsed);
+  // Its three passes: which listed pairs touch (how many), the law's inputs of those, the
+  // law's outputs onto the balls and the ledger.
+  template <size_t Width> size_t select_touching_pairs();
+  template <size_t Width> void fill_pair_batch(size_t n);
+  template <size_t Width> void apply_pair_forces(millsim_contact_batch view);
   bool wall_list_turned() const;
   void build_wall_candidates();
   void ball_liner_forces(double elapsed);
   void carry_wall_histories(size_t first, size_t old_begin, size_t old_end);
   // Half a kick of the velocities, then with `drift` the drift of the positions by dt.
   void kick(double half_dt, bool drift);
-  // Throws InstabilityError when a batch's outputs summed to a non-finite number.
-  void check_law_output(double output_sum, const ContactModel& law, const char* pair_class) const;
 
   Balls balls_;
   // 1 / mass and 1 / inertia: the masses are fixed when the engine is built.

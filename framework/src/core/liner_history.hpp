@@ -3,11 +3,13 @@
 // problem in both).
 #pragma once
 
+#include "core/energy_ledger.hpp"
 #include "core/liner.hpp"
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace millsim {
@@ -50,5 +52,25 @@ public:
 private:
   std::vector<char> claimed_, matched_;
 };
+
+// The range [begin, end) of last step's liner contacts (sorted by ball, each with its `ball`)
+// that belong to `ball`, searched from `from` on: the engines walk the balls in ascending
+// order and start each search where the last one ended.
+template <class Contact>
+std::pair<size_t, size_t> contacts_of_ball(const std::vector<Contact>& contacts, uint32_t ball,
+                                           size_t from) {
+  size_t begin = from;
+  while (begin < contacts.size() && contacts[begin].ball < ball)
+    ++begin;
+  size_t end = begin;
+  while (end < contacts.size() && contacts[end].ball == ball)
+    ++end;
+  return {begin, end};
+}
+
+// The ledger's pair class of a liner contact on `surface` (millsim_surface).
+inline PairClass liner_pair_class(int32_t surface) {
+  return surface == MILLSIM_SURFACE_LIFTER ? ball_lifter : ball_shell;
+}
 
 } // namespace millsim

@@ -1,5 +1,9 @@
-// Storage behind one millsim_contact_batch_3d, reused from step to step without allocating.
+// Storage behind one millsim_contact_batch_3d, reused from step to step without allocating:
+// the arrays of the 2D batch (core/contact_batch_buffer.hpp) with three doubles a contact for
+// the vectors, and the contact normal.
 #pragma once
+
+#include "core/contact_batch_buffer.hpp"
 
 #include <millsim/plugin_api.h>
 
@@ -7,29 +11,13 @@
 
 namespace millsim {
 
-struct ContactBatch3dBuffer {
-  // Per-contact arrays (vectors: three doubles a contact); only the first size() entries
-  // belong to the batch. They only ever grow.
-  std::vector<double> overlap, overlap_rate, r_eff, m_eff, force_normal;
-  std::vector<double> work_normal_damping, work_tangential_damping, work_friction_slip;
-  std::vector<double> normal, tangential_velocity, relative_spin, force_tangential,
-      torque_rolling; // three doubles a contact
-  std::vector<double> history; // exactly size() x history_width; rows resize() adds are zero
-  size_t history_width = 0;
+struct ContactBatch3dBuffer : ContactBatchArrays<3> {
+  std::vector<double> normal; // three doubles a contact, only ever grows
 
   void resize(size_t n) {
-    if (overlap.size() < n) {
-      for (auto* v : {&overlap, &overlap_rate, &r_eff, &m_eff, &force_normal, &work_normal_damping,
-                      &work_tangential_damping, &work_friction_slip})
-        v->resize(n);
-      for (auto* v : {&normal, &tangential_velocity, &relative_spin, &force_tangential,
-                      &torque_rolling})
-        v->resize(3 * n);
-    }
-    count_ = n;
-    history.resize(n * history_width);
+    ContactBatchArrays<3>::resize(n);
+    if (normal.size() < 3 * n) normal.resize(3 * n);
   }
-  size_t size() const { return count_; }
 
   millsim_contact_batch_3d view(double dt) {
     return millsim_contact_batch_3d{count_,
@@ -50,9 +38,6 @@ struct ContactBatch3dBuffer {
                                     work_tangential_damping.data(),
                                     work_friction_slip.data()};
   }
-
-private:
-  size_t count_ = 0;
 };
 
 } // namespace millsim

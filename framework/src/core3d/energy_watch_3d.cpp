@@ -9,12 +9,6 @@ double watch_gravity(const Engine3d& engine) {
   return std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
 }
 
-double watch_container_radius(const Engine3d& engine) {
-  if (const Liner* liner = engine.liner()) return liner->inner_radius();
-  const Balls3d& b = engine.balls();
-  return (b.x.square() + b.y.square()).sqrt().maxCoeff() + b.radius.maxCoeff();
-}
-
 double watch_fastest_ball(const Engine3d& engine, Eigen::Index& index) {
   const Balls3d& b = engine.balls();
   const Eigen::ArrayXd speed2 = b.vx.square() + b.vy.square() + b.vz.square();

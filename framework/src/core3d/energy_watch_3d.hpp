@@ -8,7 +8,6 @@
 namespace millsim {
 
 double watch_gravity(const Engine3d& engine);
-double watch_container_radius(const Engine3d& engine);
 double watch_fastest_ball(const Engine3d& engine, Eigen::Index& index);
 
 } // namespace millsim

@@ -1,18 +1,16 @@
 #include "core3d/engine_3d.hpp"
 
+#include "core/verlet_list.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace millsim {
 
 namespace {
-
-// As in the 2D engine: the Verlet skin as a fraction of the smallest radius.
-constexpr double skin_fraction = 0.4;
-
-double skin_of(const Balls3d& b) { return b.size() ? skin_fraction * b.radius.minCoeff() : 0.0; }
 
 double grid_extent(const Engine3dSetup& s) {
   if (s.domain_half_extent > 0.0) return s.domain_half_extent;
@@ -40,7 +38,7 @@ inline void cross(const double* a, const double* b, double* out) {
 
 double Engine3d::minimum_period(const Balls3d& balls) {
   if (balls.size() == 0) return 0.0;
-  return 2.0 * (2.0 * balls.radius.maxCoeff() + skin_of(balls));
+  return 2.0 * (2.0 * balls.radius.maxCoeff() + verlet_skin(balls));
 }
 
 Engine3d::Engine3d(Engine3dSetup setup)
@@ -48,7 +46,7 @@ Engine3d::Engine3d(Engine3dSetup setup)
       ball_ball_(std::move(setup.ball_ball)), ball_liner_(std::move(setup.ball_liner)),
       dt_(setup.time_step), gravity_(setup.gravity), period_(setup.period),
       inverse_period_(1.0 / setup.period), escape_radius_(1.5 * grid_extent(setup)),
-      skin_(skin_of(balls_)), inflated_radius_(balls_.radius + 0.5 * skin_),
+      skin_(verlet_skin(balls_)), inflated_radius_(balls_.radius + 0.5 * skin_),
       grid_(grid_extent(setup), setup.period > 0.0 ? setup.period : 1.0,
             balls_.size() ? 2.0 * inflated_radius_.maxCoeff() : 1.0) {
   check_law(ball_ball_, "ball-ball");
@@ -111,10 +109,8 @@ void Engine3d::compute_forces(double elapsed) {
 
 bool Engine3d::neighbours_stale() const {
   if (x_at_build_.size() != balls_.size()) return true;
-  const double limit = 0.25 * skin_ * skin_;
-  return ((balls_.x - x_at_build_).square() + (balls_.y - y_at_build_).square() +
-          (balls_.z - z_at_build_).square())
-             .maxCoeff() > limit;
+  return moved_half_skin(skin_, balls_.x - x_at_build_, balls_.y - y_at_build_,
+                         balls_.z - z_at_build_);
 }
 
 void Engine3d::build_neighbours() {
@@ -127,22 +123,21 @@ void Engine3d::build_neighbours() {
   x_at_build_ = b.x;
   y_at_build_ = b.y;
   z_at_build_ = b.z;
-  const size_t width = pair_batch_.history_width;
-  neighbour_history_.assign(neighbours_.size() * width, 0.0);
-  size_t old = 0;
-  for (size_t k = 0; k < neighbours_.size(); ++k) {
-    const BallPair p = neighbours_[k];
-    while (old < previous_pairs_.size() &&
-           (previous_pairs_[old].i < p.i ||
-            (previous_pairs_[old].i == p.i && previous_pairs_[old].j < p.j)))
-      ++old;
-    if (old < previous_pairs_.size() && previous_pairs_[old] == p)
-      std::copy_n(previous_pair_history_.data() + old * width, width,
-                  neighbour_history_.data() + k * width);
-  }
+  carry_pair_histories(neighbours_, previous_pairs_, previous_pair_history_.data(),
+                       pair_batch_.history_width, neighbour_history_);
 }
 
 void Engine3d::ball_ball_forces(double elapsed) {
+  const size_t n = select_touching_pairs();
+  fill_pair_batch(n);
+  millsim_contact_batch_3d view = pair_batch_.view(elapsed);
+  if (n > 0) ball_ball_->evaluate_3d(view);
+  apply_pair_forces(n);
+  std::swap(previous_pairs_, pairs_);
+  previous_pair_history_.assign(pair_batch_.history.begin(), pair_batch_.history.end());
+}
+
+size_t Engine3d::select_touching_pairs() {
   const Balls3d& b = balls_;
   const size_t width = pair_batch_.history_width;
   contact_slots_.clear();
@@ -158,7 +153,12 @@ void Engine3d::ball_ball_forces(double elapsed) {
     else // a pair that does not touch forgets its history
       std::fill_n(neighbour_history_.data() + k * width, width, 0.0);
   }
-  const size_t n = contact_slots_.size();
+  return contact_slots_.size();
+}
+
+void Engine3d::fill_pair_batch(size_t n) {
+  const Balls3d& b = balls_;
+  const size_t width = pair_batch_.history_width;
   ContactBatch3dBuffer& batch = pair_batch_;
   batch.resize(n);
   pairs_.resize(n);
@@ -208,11 +208,11 @@ void Engine3d::ball_ball_forces(double elapsed) {
     std::copy_n(neighbour_history_.data() + k * width, width, batch.history.data() + c * width);
   }
   max_overlap_ratio_ = max_ratio;
+}
 
-  millsim_contact_batch_3d view = batch.view(elapsed);
-  if (n > 0) ball_ball_->evaluate_3d(view);
-
-  auto& ledger = ledger_.dissipated[ball_ball];
+void Engine3d::apply_pair_forces(size_t n) {
+  const ContactBatch3dBuffer& batch = pair_batch_;
+  const size_t width = batch.history_width;
   double output_sum = 0.0;
   for (size_t c = 0; c < n; ++c) {
     const uint32_t i = pairs_[c].i;
@@ -222,43 +222,45 @@ void Engine3d::ball_ball_forces(double elapsed) {
     const double* roll = batch.torque_rolling.data() + 3 * c;
     const double fn = batch.force_normal[c];
     const double f[3] = {fn * nv[0] + ft[0], fn * nv[1] + ft[1], fn * nv[2] + ft[2]};
-    fx_[i] += f[0], fy_[i] += f[1], fz_[i] += f[2];
-    fx_[j] -= f[0], fy_[j] -= f[1], fz_[j] -= f[2];
-    // Torque of F_t at the contact point: -a n x F_t on each ball (the normal force has none).
     double n_x_ft[3];
     cross(nv, ft, n_x_ft);
     const double half = 0.5 * batch.overlap[c];
-    const double ai = b.radius[i] - half;
-    const double aj = b.radius[j] - half;
-    tx_[i] += -ai * n_x_ft[0] + roll[0];
-    ty_[i] += -ai * n_x_ft[1] + roll[1];
-    tz_[i] += -ai * n_x_ft[2] + roll[2];
-    tx_[j] += -aj * n_x_ft[0] - roll[0];
-    ty_[j] += -aj * n_x_ft[1] - roll[1];
-    tz_[j] += -aj * n_x_ft[2] - roll[2];
-    ledger[normal_damping] += batch.work_normal_damping[c];
-    ledger[tangential_damping] += batch.work_tangential_damping[c];
-    ledger[friction_slip] += batch.work_friction_slip[c];
-    output_sum += fn + ft[0] + ft[1] + ft[2] + roll[0] + roll[1] + roll[2] +
-                  batch.work_normal_damping[c] + batch.work_tangential_damping[c] +
-                  batch.work_friction_slip[c];
+    add_contact_to_ball(i, f, balls_.radius[i] - half, n_x_ft, roll, 1.0);
+    add_contact_to_ball(j, f, balls_.radius[j] - half, n_x_ft, roll, -1.0);
+    batch.book_work(c, ledger_.dissipated[ball_ball]);
+    output_sum += batch.output_sum(c);
     std::copy_n(batch.history.data() + c * width, width,
                 neighbour_history_.data() + contact_slots_[c] * width);
   }
-  check_law_output(output_sum, *ball_ball_, "ball-ball");
-  std::swap(previous_pairs_, pairs_);
-  previous_pair_history_.assign(batch.history.begin(), batch.history.end());
+  check_law_output(output_sum, *ball_ball_, "3D ball-ball", time_, "force_3d()");
+}
+
+void Engine3d::add_contact_to_ball(uint32_t i, const double* f, double a, const double* n_x_ft,
+                                   const double* roll, double sign) {
+  fx_[i] += sign * f[0], fy_[i] += sign * f[1], fz_[i] += sign * f[2];
+  // Torque of F_t at the contact point: -a n x F_t (the normal force has none).
+  tx_[i] += -a * n_x_ft[0] + sign * roll[0];
+  ty_[i] += -a * n_x_ft[1] + sign * roll[1];
+  tz_[i] += -a * n_x_ft[2] + sign * roll[2];
 }
 
 void Engine3d::ball_liner_forces(double elapsed) {
+  fill_liner_batch();
+  millsim_contact_batch_3d view = wall_batch_.view(elapsed);
+  if (!walls_.empty()) ball_liner_->evaluate_3d(view);
+  apply_liner_forces(elapsed);
+  std::swap(previous_walls_, walls_);
+  previous_wall_history_.assign(wall_batch_.history.begin(), wall_batch_.history.end());
+}
+
+void Engine3d::fill_liner_batch() {
   const Balls3d& b = balls_;
   const double cos_a = std::cos(mill_angle_);
   const double sin_a = std::sin(mill_angle_);
   const double inner = liner_->inner_radius();
   const size_t width = wall_batch_.history_width;
-  ContactBatch3dBuffer& batch = wall_batch_;
   walls_.clear();
-  batch.resize(0);
+  wall_batch_.resize(0);
   size_t old_begin = 0; // last step's contacts of the current ball: [old_begin, old_end)
   for (uint32_t i = 0; i < static_cast<uint32_t>(b.size()); ++i) {
     const double ri = b.radius[i];
@@ -268,104 +270,82 @@ void Engine3d::ball_liner_forces(double elapsed) {
     const double my = -sin_a * b.x[i] + cos_a * b.y[i];
     touches_.clear();
     liner_->touches(mx, my, ri, touches_);
-    while (old_begin < previous_walls_.size() && previous_walls_[old_begin].ball < i)
-      ++old_begin;
-    size_t old_end = old_begin;
-    while (old_end < previous_walls_.size() && previous_walls_[old_end].ball == i)
-      ++old_end;
+    size_t old_end = 0;
+    std::tie(old_begin, old_end) = contacts_of_ball(previous_walls_, i, old_begin);
     if (touches_.empty()) continue;
     const size_t first = walls_.size();
-    batch.resize(first + touches_.size());
-    for (size_t t = 0; t < touches_.size(); ++t) {
-      const LinerTouch& touch = touches_[t];
-      const size_t c = first + t;
-      double* nv = batch.normal.data() + 3 * c;
-      nv[0] = cos_a * touch.nx - sin_a * touch.ny;
-      nv[1] = sin_a * touch.nx + cos_a * touch.ny;
-      nv[2] = 0.0; // the extruded liner's normal lies in the cross-section
-      // The liner's surface point p, and the contact point c in the middle of the overlap,
-      // p - (overlap / 2) n, a = r - overlap / 2 from the centre.
-      const double px = cos_a * touch.px - sin_a * touch.py;
-      const double py = sin_a * touch.px + cos_a * touch.py;
-      const double half = 0.5 * touch.overlap;
-      const double a = ri - half;
-      const double cx = px - half * nv[0];
-      const double cy = py - half * nv[1];
-      walls_.push_back({i, touch.feature, touch.surface, cx, cy});
-      // Normal rate: the ball's velocity against the liner's at p, as the 2D engine (the
-      // liner's velocity at c differs from it along the tangent only).
-      const double rate =
-          (b.vx[i] + mill_omega_ * py) * nv[0] + (b.vy[i] - mill_omega_ * px) * nv[1];
-      // Tangential: the ball's material at c, v - a w x n, against the liner's, w_mill z x c.
-      const double w[3] = {b.wx[i], b.wy[i], b.wz[i]};
-      double w_x_n[3];
-      cross(w, nv, w_x_n);
-      const double dv[3] = {b.vx[i] + mill_omega_ * cy, b.vy[i] - mill_omega_ * cx, b.vz[i]};
-      const double along = dv[0] * nv[0] + dv[1] * nv[1];
-      double* vt = batch.tangential_velocity.data() + 3 * c;
-      for (int k = 0; k < 3; ++k)
-        vt[k] = dv[k] - along * nv[k] - a * w_x_n[k];
-      double* ws = batch.relative_spin.data() + 3 * c;
-      ws[0] = w[0], ws[1] = w[1], ws[2] = w[2] - mill_omega_;
-      batch.overlap[c] = touch.overlap;
-      batch.overlap_rate[c] = -rate;
-      batch.r_eff[c] = ri;
-      batch.m_eff[c] = b.mass[i];
-      max_overlap_ratio_ = std::max(max_overlap_ratio_, touch.overlap / ri);
-    }
+    wall_batch_.resize(first + touches_.size());
+    for (size_t t = 0; t < touches_.size(); ++t)
+      fill_liner_contact(first + t, i, touches_[t], cos_a, sin_a);
     carry_liner_histories_(
         *liner_, old_end - old_begin,
         [&](size_t k) { return previous_walls_[old_begin + k].feature; },
         previous_wall_history_.data() + old_begin * width, touches_.size(),
-        [&](size_t c) { return walls_[first + c].feature; }, batch.history.data() + first * width,
-        width);
+        [&](size_t c) { return walls_[first + c].feature; },
+        wall_batch_.history.data() + first * width, width);
   }
+}
 
-  const size_t n = walls_.size();
-  millsim_contact_batch_3d view = batch.view(elapsed);
-  if (n > 0) ball_liner_->evaluate_3d(view);
+void Engine3d::fill_liner_contact(size_t c, uint32_t i, const LinerTouch& touch, double cos_a,
+                                  double sin_a) {
+  const Balls3d& b = balls_;
+  ContactBatch3dBuffer& batch = wall_batch_;
+  const double ri = b.radius[i];
+  double* nv = batch.normal.data() + 3 * c;
+  nv[0] = cos_a * touch.nx - sin_a * touch.ny;
+  nv[1] = sin_a * touch.nx + cos_a * touch.ny;
+  nv[2] = 0.0; // the extruded liner's normal lies in the cross-section
+  // The liner's surface point p, and the contact point c in the middle of the overlap,
+  // p - (overlap / 2) n, a = r - overlap / 2 from the centre.
+  const double px = cos_a * touch.px - sin_a * touch.py;
+  const double py = sin_a * touch.px + cos_a * touch.py;
+  const double half = 0.5 * touch.overlap;
+  const double a = ri - half;
+  const double cx = px - half * nv[0];
+  const double cy = py - half * nv[1];
+  walls_.push_back({i, touch.feature, touch.surface, cx, cy});
+  // Normal rate: the ball's velocity against the liner's at p, as the 2D engine (the
+  // liner's velocity at c differs from it along the tangent only).
+  const double rate = (b.vx[i] + mill_omega_ * py) * nv[0] + (b.vy[i] - mill_omega_ * px) * nv[1];
+  // Tangential: the ball's material at c, v - a w x n, against the liner's, w_mill z x c.
+  const double w[3] = {b.wx[i], b.wy[i], b.wz[i]};
+  double w_x_n[3];
+  cross(w, nv, w_x_n);
+  const double dv[3] = {b.vx[i] + mill_omega_ * cy, b.vy[i] - mill_omega_ * cx, b.vz[i]};
+  const double along = dv[0] * nv[0] + dv[1] * nv[1];
+  double* vt = batch.tangential_velocity.data() + 3 * c;
+  for (int k = 0; k < 3; ++k)
+    vt[k] = dv[k] - along * nv[k] - a * w_x_n[k];
+  double* ws = batch.relative_spin.data() + 3 * c;
+  ws[0] = w[0], ws[1] = w[1], ws[2] = w[2] - mill_omega_;
+  batch.overlap[c] = touch.overlap;
+  batch.overlap_rate[c] = -rate;
+  batch.r_eff[c] = ri;
+  batch.m_eff[c] = b.mass[i];
+  max_overlap_ratio_ = std::max(max_overlap_ratio_, touch.overlap / ri);
+}
 
+void Engine3d::apply_liner_forces(double elapsed) {
+  const ContactBatch3dBuffer& batch = wall_batch_;
   double liner_torque = 0.0; // about +z, of the liner's forces on the charge
   double output_sum = 0.0;
-  for (size_t c = 0; c < n; ++c) {
+  for (size_t c = 0; c < walls_.size(); ++c) {
     const WallContact3d& w = walls_[c];
-    const uint32_t i = w.ball;
     const double* nv = batch.normal.data() + 3 * c;
     const double* ft = batch.force_tangential.data() + 3 * c;
     const double* roll = batch.torque_rolling.data() + 3 * c;
     const double fn = batch.force_normal[c];
     const double f[3] = {fn * nv[0] + ft[0], fn * nv[1] + ft[1], fn * nv[2] + ft[2]};
-    fx_[i] += f[0], fy_[i] += f[1], fz_[i] += f[2];
     double n_x_ft[3];
     cross(nv, ft, n_x_ft);
-    const double a = b.radius[i] - 0.5 * batch.overlap[c];
-    tx_[i] += -a * n_x_ft[0] + roll[0];
-    ty_[i] += -a * n_x_ft[1] + roll[1];
-    tz_[i] += -a * n_x_ft[2] + roll[2];
+    add_contact_to_ball(w.ball, f, balls_.radius[w.ball] - 0.5 * batch.overlap[c], n_x_ft, roll,
+                        1.0);
     liner_torque += w.cx * f[1] - w.cy * f[0] + roll[2];
-    auto& ledger =
-        ledger_.dissipated[w.surface == MILLSIM_SURFACE_LIFTER ? ball_lifter : ball_shell];
-    ledger[normal_damping] += batch.work_normal_damping[c];
-    ledger[tangential_damping] += batch.work_tangential_damping[c];
-    ledger[friction_slip] += batch.work_friction_slip[c];
-    output_sum += fn + ft[0] + ft[1] + ft[2] + roll[0] + roll[1] + roll[2] +
-                  batch.work_normal_damping[c] + batch.work_tangential_damping[c] +
-                  batch.work_friction_slip[c];
+    batch.book_work(c, ledger_.dissipated[liner_pair_class(w.surface)]);
+    output_sum += batch.output_sum(c);
   }
-  check_law_output(output_sum, *ball_liner_, "ball-liner");
+  check_law_output(output_sum, *ball_liner_, "3D ball-liner", time_, "force_3d()");
   ledger_.liner_work += mill_omega_ * liner_torque * elapsed;
-  std::swap(previous_walls_, walls_);
-  previous_wall_history_.assign(batch.history.begin(), batch.history.end());
-}
-
-void Engine3d::check_law_output(double output_sum, const ContactModel& law,
-                                const char* pair_class) const {
-  if (std::isfinite(output_sum)) return;
-  std::ostringstream why;
-  why << "the contact law '" << law.plugin().name() << "' (" << law.plugin().path().string()
-      << ") returned a non-finite force, torque or work for a 3D " << pair_class
-      << " contact at t = " << time_ << " s; the law is broken, fix its force_3d()";
-  throw InstabilityError(why.str());
 }
 
 double Engine3d::kinetic_energy() const {
@@ -406,29 +386,9 @@ double Engine3d::take_max_overlap_ratio() {
 }
 
 std::string Engine3d::instability() const {
-  std::ostringstream why;
   const Balls3d& b = balls_;
-  for (Eigen::Index i = 0; i < b.size(); ++i) {
-    const double values[] = {b.x[i],  b.y[i],  b.z[i],  b.vx[i], b.vy[i],
-                             b.vz[i], b.wx[i], b.wy[i], b.wz[i]};
-    for (const double v : values) {
-      if (!std::isfinite(v)) {
-        why << "ball " << i << " has a non-finite position or velocity at t = " << time_ << " s";
-        return why.str();
-      }
-    }
-    if (std::hypot(b.x[i], b.y[i]) > escape_radius_) {
-      why << "ball " << i << " left the mill at t = " << time_ << " s (at "
-          << std::hypot(b.x[i], b.y[i]) << " m from the axis)";
-      return why.str();
-    }
-  }
-  if (max_overlap_ratio_ > 0.5) {
-    why << "an overlap reached " << max_overlap_ratio_ << " of a ball radius by t = " << time_
-        << " s: the contacts are too soft or the time step too large";
-    return why.str();
-  }
-  return {};
+  return state_instability({&b.x, &b.y, &b.z, &b.vx, &b.vy, &b.vz, &b.wx, &b.wy, &b.wz}, b.x, b.y,
+                           escape_radius_, max_overlap_ratio_, time_);
 }
 
 } // namespace millsim

@@ -87,10 +87,25 @@ private:
   void compute_forces(double elapsed);
   bool neighbours_stale() const;
   void build_neighbours();
+  // The ball-ball forces in three passes: which listed pairs touch (how many; the rest
+  // forget their history), the law's inputs of those, the law's outputs onto the balls.
   void ball_ball_forces(double elapsed);
+  size_t select_touching_pairs();
+  void fill_pair_batch(size_t n);
+  void apply_pair_forces(size_t n);
+  // Adds a contact's force f (sign +1) or its reaction (sign -1) to ball i, with the torque
+  // of its tangential force at the contact point a [m] from the centre, -a n x F_t given as
+  // n_x_ft, and the rolling torque (times sign).
+  void add_contact_to_ball(uint32_t i, const double* f, double a, const double* n_x_ft,
+                           const double* roll, double sign);
+  // The ball-liner forces: the batch of every ball's liner contacts (fill_liner_contact: the
+  // law's inputs of contact c of ball i), then the law's outputs onto the balls.
   void ball_liner_forces(double elapsed);
+  void fill_liner_batch();
+  void fill_liner_contact(size_t c, uint32_t i, const LinerTouch& touch, double cos_a,
+                          double sin_a);
+  void apply_liner_forces(double elapsed);
   void kick(double half_dt, bool drift);
-  void check_law_output(double output_sum, const ContactModel& law, const char* pair_class) const;
 
   Balls3d balls_;
   Eigen::ArrayXd inverse_mass_, inverse_inertia_;

@@ -1,5 +1,7 @@
 #include "core3d/periodic_grid.hpp"
 
+#include "core/cell_sort.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -47,21 +49,10 @@ void PeriodicGrid::overlapping_pairs(const double* x, const double* y, const dou
   const auto layer = static_cast<uint32_t>(cells_per_side_ * cells_per_side_);
   const size_t cells = static_cast<size_t>(layer) * cells_z_;
   cell_of_ball_.resize(n);
-  cell_start_.assign(cells + 1, 0);
-  for (size_t b = 0; b < n; ++b) {
-    const auto c = static_cast<uint32_t>(cell_z(z[b])) * layer +
-                   static_cast<uint32_t>(cell_xy(y[b]) * cells_per_side_ + cell_xy(x[b]));
-    cell_of_ball_[b] = c;
-    ++cell_start_[c + 1];
-  }
-  for (size_t c = 0; c < cells; ++c)
-    cell_start_[c + 1] += cell_start_[c];
-  balls_by_cell_.resize(n);
   for (size_t b = 0; b < n; ++b)
-    balls_by_cell_[cell_start_[cell_of_ball_[b]]++] = static_cast<uint32_t>(b);
-  for (size_t c = cells; c > 0; --c)
-    cell_start_[c] = cell_start_[c - 1];
-  cell_start_[0] = 0;
+    cell_of_ball_[b] = static_cast<uint32_t>(cell_z(z[b])) * layer +
+                       static_cast<uint32_t>(cell_xy(y[b]) * cells_per_side_ + cell_xy(x[b]));
+  sort_by_cell(cell_of_ball_, cells, cell_start_, balls_by_cell_);
 
   // As in the 2D grid: the three cells of a row are one range of balls_by_cell_, candidates
   // are kept without a branch on the distance test and sorted by insertion.
@@ -90,16 +81,7 @@ void PeriodicGrid::overlapping_pairs(const double* x, const double* y, const dou
         }
       }
     }
-    uint32_t* found = candidates_.data();
-    for (size_t a = 1; a < count; ++a) {
-      const uint32_t j = found[a];
-      size_t b = a;
-      for (; b > 0 && found[b - 1] > j; --b)
-        found[b] = found[b - 1];
-      found[b] = j;
-    }
-    for (size_t a = 0; a < count; ++a)
-      out.push_back({i, found[a]});
+    append_sorted_pairs(i, candidates_.data(), count, out);
   }
 }
 

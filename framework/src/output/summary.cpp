@@ -30,6 +30,36 @@ toml::table restitution_summary(const std::vector<PairRestitution>& pairs) {
   return t;
 }
 
+namespace {
+
+// summary.json's `modelling` block: the modelling choices behind the figures.
+toml::table modelling_table(const SceneSpec& scene, bool slab) {
+  toml::table modelling{
+      {"power_estimate",
+       "energy dissipated in contacts per unit time, mean of per-revolution batch means, "
+       "95 % Student-t interval"},
+      {"full_mill_scaling",
+       slab ? "slab power x mill length / slab thickness"
+            : "slice power x (filling x pi D^2/4 x L x density x (1 - porosity)) / slice ball mass"},
+      {"porosity", scene.porosity},
+      {"inertia",
+       scene.charge.inertia == Inertia::disc ? "disc: m r^2 / 2" : "sphere: 2 m r^2 / 5"},
+      {"critical_speed", "42.3 / sqrt(D) rev/min"},
+      {"settling", "mill standing for run.settle_time, then turning at full speed; "
+                   "run.settle_revolutions discarded"},
+  };
+  if (slab) {
+    modelling.insert("ball_count", "filling x pi D^2/4 x slab thickness x (1 - porosity) of "
+                                   "solid volume; the settled porosity is measured (settled_bed)");
+    modelling.insert("contact_point", "middle of the overlap");
+  } else {
+    modelling.insert("packing_2d", scene.charge.packing_2d);
+  }
+  return modelling;
+}
+
+} // namespace
+
 toml::table summary_table(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,
                           const RunTiming& timing) {
   const double kw = mill_kw_per_slice_w(model.mass_scale);
@@ -43,22 +73,6 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
     counts.push_back(n);
 
   const bool slab = model.kind == ModelKind::slab_3d;
-  toml::table modelling{
-      {"power_estimate",
-       "energy dissipated in contacts per unit time, mean of per-revolution batch means, "
-       "95 % Student-t interval"},
-      {"full_mill_scaling",
-       slab ? "slab power x mill length / slab thickness"
-            : "slice power x (filling x pi D^2/4 x L x density x (1 - porosity)) / slice ball mass"},
-      {"porosity", scene.porosity},
-      {"packing_2d", scene.charge.packing_2d},
-      {"inertia",
-       scene.charge.inertia == Inertia::disc ? "disc: m r^2 / 2" : "sphere: 2 m r^2 / 5"},
-      {"critical_speed", "42.3 / sqrt(D) rev/min"},
-      {"settling", "mill standing for run.settle_time, then turning at full speed; "
-                   "run.settle_revolutions discarded"},
-  };
-
   toml::table summary{
       {"model", model_kind_name(model.kind)},
       {"power_kw", power.dissipation.mean * kw},
@@ -93,17 +107,10 @@ toml::table summary_table(const SceneSpec& scene, const MillModel& model, const 
       {"wall_s", timing.wall_s},
       {"particle_steps_per_s", static_cast<double>(timing.steps) * model.balls / timing.wall_s},
       {"empirical", empirical_table(empirical_power(scene))},
-      {"modelling", std::move(modelling)},
+      {"modelling", modelling_table(scene, slab)},
       {"scene", scene.resolved},
   };
-  if (slab) {
-    summary.insert("slab_thickness_m", scene.slab_thickness);
-    auto* m = summary["modelling"].as_table();
-    m->erase("packing_2d");
-    m->insert("ball_count", "filling x pi D^2/4 x slab thickness x (1 - porosity) of solid "
-                            "volume; the settled porosity is measured (settled_bed)");
-    m->insert("contact_point", "middle of the overlap");
-  }
+  if (slab) summary.insert("slab_thickness_m", scene.slab_thickness);
   if (power.dissipation.batches == 0) { // stopped before any measured revolution
     for (const char* key :
          {"power_kw", "power_kw_ci95", "power_torque_kw", "power_torque_kw_ci95", "estimate_gap",
