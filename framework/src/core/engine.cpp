@@ -179,24 +179,16 @@ void Engine::ball_ball_forces(double elapsed) {
   }
 }
 
-template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
-  const size_t n = select_touching_pairs<Width>();
-  fill_pair_batch<Width>(n);
-  millsim_contact_batch view = pair_batch_.view(elapsed);
-  if (n > 0) ball_ball_->evaluate(view);
-  apply_pair_forces<Width>(view);
-  std::swap(previous_pairs_, pairs_);
-  previous_pair_history_.swap(pair_batch_.history);
-}
-
-// The three passes below take raw pointers and local accumulators: the compiler cannot keep
-// a member or an Eigen array's element in a register across the stores into the batch's
-// double arrays.
+// The three passes of ball_ball_forces_of_width, always inlined into it: out of line, the
+// standard scene ran about 8 % slower (one paired measurement). They take raw pointers and
+// local accumulators: the compiler cannot keep a member or an Eigen array's element in a
+// register across the stores into the batch's double arrays.
 
 // Which listed pairs touch: the slot is always written and the count only advances on a
 // contact (about half touch, so a branch would often be mispredicted). A pair that does not
 // touch forgets its history.
-template <size_t Width> size_t Engine::select_touching_pairs() {
+template <size_t Width>
+[[gnu::always_inline]] inline size_t Engine::select_touching_pairs() {
   const double* x = balls_.x.data();
   const double* y = balls_.y.data();
   const BallPair* listed_pairs = neighbours_.data();
@@ -223,7 +215,8 @@ template <size_t Width> size_t Engine::select_touching_pairs() {
 
 // The n contacts in list order, which is (i, j) order: the law's inputs and the history rows
 // of the listed pairs.
-template <size_t Width> void Engine::fill_pair_batch(size_t n) {
+template <size_t Width>
+[[gnu::always_inline]] inline void Engine::fill_pair_batch(size_t n) {
   const Balls& b = balls_;
   const double* x = b.x.data();
   const double* y = b.y.data();
@@ -281,7 +274,8 @@ template <size_t Width> void Engine::fill_pair_batch(size_t n) {
 
 // The law's outputs onto the balls' forces and torques and the ledger; each contact's history
 // back into its listed pair's row.
-template <size_t Width> void Engine::apply_pair_forces(millsim_contact_batch view) {
+template <size_t Width>
+[[gnu::always_inline]] inline void Engine::apply_pair_forces(millsim_contact_batch view) {
   const size_t n = view.count;
   const double* radius = balls_.radius.data();
   const uint32_t* slot = contact_slots_.data();
@@ -323,6 +317,16 @@ template <size_t Width> void Engine::apply_pair_forces(millsim_contact_batch vie
   ledger[tangential_damping] = tangential;
   ledger[friction_slip] = slip;
   check_law_output(output_sum, *ball_ball_, "ball-ball", time_, "force()");
+}
+
+template <size_t Width> void Engine::ball_ball_forces_of_width(double elapsed) {
+  const size_t n = select_touching_pairs<Width>();
+  fill_pair_batch<Width>(n);
+  millsim_contact_batch view = pair_batch_.view(elapsed);
+  if (n > 0) ball_ball_->evaluate(view);
+  apply_pair_forces<Width>(view);
+  std::swap(previous_pairs_, pairs_);
+  previous_pair_history_.swap(pair_batch_.history);
 }
 
 void Engine::ball_liner_forces(double elapsed) {

@@ -127,6 +127,18 @@ void Engine3d::build_neighbours() {
                        pair_batch_.history_width, neighbour_history_);
 }
 
+// Always inlined: a call per contact costs more than its arithmetic.
+[[gnu::always_inline]] inline void Engine3d::add_contact_to_ball(uint32_t i, const double* f,
+                                                                  double a, const double* n_x_ft,
+                                                                  const double* roll,
+                                                                  double sign) {
+  fx_[i] += sign * f[0], fy_[i] += sign * f[1], fz_[i] += sign * f[2];
+  // Torque of F_t at the contact point: -a n x F_t (the normal force has none).
+  tx_[i] += -a * n_x_ft[0] + sign * roll[0];
+  ty_[i] += -a * n_x_ft[1] + sign * roll[1];
+  tz_[i] += -a * n_x_ft[2] + sign * roll[2];
+}
+
 void Engine3d::ball_ball_forces(double elapsed) {
   const size_t n = select_touching_pairs();
   fill_pair_batch(n);
@@ -235,15 +247,6 @@ void Engine3d::apply_pair_forces(size_t n) {
   check_law_output(output_sum, *ball_ball_, "3D ball-ball", time_, "force_3d()");
 }
 
-void Engine3d::add_contact_to_ball(uint32_t i, const double* f, double a, const double* n_x_ft,
-                                   const double* roll, double sign) {
-  fx_[i] += sign * f[0], fy_[i] += sign * f[1], fz_[i] += sign * f[2];
-  // Torque of F_t at the contact point: -a n x F_t (the normal force has none).
-  tx_[i] += -a * n_x_ft[0] + sign * roll[0];
-  ty_[i] += -a * n_x_ft[1] + sign * roll[1];
-  tz_[i] += -a * n_x_ft[2] + sign * roll[2];
-}
-
 void Engine3d::ball_liner_forces(double elapsed) {
   fill_liner_batch();
   millsim_contact_batch_3d view = wall_batch_.view(elapsed);
@@ -253,41 +256,10 @@ void Engine3d::ball_liner_forces(double elapsed) {
   previous_wall_history_.assign(wall_batch_.history.begin(), wall_batch_.history.end());
 }
 
-void Engine3d::fill_liner_batch() {
-  const Balls3d& b = balls_;
-  const double cos_a = std::cos(mill_angle_);
-  const double sin_a = std::sin(mill_angle_);
-  const double inner = liner_->inner_radius();
-  const size_t width = wall_batch_.history_width;
-  walls_.clear();
-  wall_batch_.resize(0);
-  size_t old_begin = 0; // last step's contacts of the current ball: [old_begin, old_end)
-  for (uint32_t i = 0; i < static_cast<uint32_t>(b.size()); ++i) {
-    const double ri = b.radius[i];
-    const double from_axis = ri + std::sqrt(b.x[i] * b.x[i] + b.y[i] * b.y[i]);
-    if (from_axis <= inner) continue; // nowhere near the liner
-    const double mx = cos_a * b.x[i] + sin_a * b.y[i];
-    const double my = -sin_a * b.x[i] + cos_a * b.y[i];
-    touches_.clear();
-    liner_->touches(mx, my, ri, touches_);
-    size_t old_end = 0;
-    std::tie(old_begin, old_end) = contacts_of_ball(previous_walls_, i, old_begin);
-    if (touches_.empty()) continue;
-    const size_t first = walls_.size();
-    wall_batch_.resize(first + touches_.size());
-    for (size_t t = 0; t < touches_.size(); ++t)
-      fill_liner_contact(first + t, i, touches_[t], cos_a, sin_a);
-    carry_liner_histories_(
-        *liner_, old_end - old_begin,
-        [&](size_t k) { return previous_walls_[old_begin + k].feature; },
-        previous_wall_history_.data() + old_begin * width, touches_.size(),
-        [&](size_t c) { return walls_[first + c].feature; },
-        wall_batch_.history.data() + first * width, width);
-  }
-}
-
-void Engine3d::fill_liner_contact(size_t c, uint32_t i, const LinerTouch& touch, double cos_a,
-                                  double sin_a) {
+// Always inlined: a call per contact costs more than its arithmetic.
+[[gnu::always_inline]] inline void Engine3d::fill_liner_contact(size_t c, uint32_t i,
+                                                                 const LinerTouch& touch,
+                                                                 double cos_a, double sin_a) {
   const Balls3d& b = balls_;
   ContactBatch3dBuffer& batch = wall_batch_;
   const double ri = b.radius[i];
@@ -323,6 +295,39 @@ void Engine3d::fill_liner_contact(size_t c, uint32_t i, const LinerTouch& touch,
   batch.r_eff[c] = ri;
   batch.m_eff[c] = b.mass[i];
   max_overlap_ratio_ = std::max(max_overlap_ratio_, touch.overlap / ri);
+}
+
+void Engine3d::fill_liner_batch() {
+  const Balls3d& b = balls_;
+  const double cos_a = std::cos(mill_angle_);
+  const double sin_a = std::sin(mill_angle_);
+  const double inner = liner_->inner_radius();
+  const size_t width = wall_batch_.history_width;
+  walls_.clear();
+  wall_batch_.resize(0);
+  size_t old_begin = 0; // last step's contacts of the current ball: [old_begin, old_end)
+  for (uint32_t i = 0; i < static_cast<uint32_t>(b.size()); ++i) {
+    const double ri = b.radius[i];
+    const double from_axis = ri + std::sqrt(b.x[i] * b.x[i] + b.y[i] * b.y[i]);
+    if (from_axis <= inner) continue; // nowhere near the liner
+    const double mx = cos_a * b.x[i] + sin_a * b.y[i];
+    const double my = -sin_a * b.x[i] + cos_a * b.y[i];
+    touches_.clear();
+    liner_->touches(mx, my, ri, touches_);
+    size_t old_end = 0;
+    std::tie(old_begin, old_end) = contacts_of_ball(previous_walls_, i, old_begin);
+    if (touches_.empty()) continue;
+    const size_t first = walls_.size();
+    wall_batch_.resize(first + touches_.size());
+    for (size_t t = 0; t < touches_.size(); ++t)
+      fill_liner_contact(first + t, i, touches_[t], cos_a, sin_a);
+    carry_liner_histories_(
+        *liner_, old_end - old_begin,
+        [&](size_t k) { return previous_walls_[old_begin + k].feature; },
+        previous_wall_history_.data() + old_begin * width, touches_.size(),
+        [&](size_t c) { return walls_[first + c].feature; },
+        wall_batch_.history.data() + first * width, width);
+  }
 }
 
 void Engine3d::apply_liner_forces(double elapsed) {
