@@ -34,6 +34,22 @@ inline void cross(const double* a, const double* b, double* out) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+// Contact c's force on ball i, F_n n + F_t, and n x F_t for the torque of F_t, from the law's
+// outputs.
+struct ContactForce3d {
+  double f[3];
+  double n_x_ft[3];
+};
+
+ContactForce3d contact_force(const ContactBatch3dBuffer& batch, size_t c) {
+  const double* nv = batch.normal.data() + 3 * c;
+  const double* ft = batch.force_tangential.data() + 3 * c;
+  const double fn = batch.force_normal[c];
+  ContactForce3d out{{fn * nv[0] + ft[0], fn * nv[1] + ft[1], fn * nv[2] + ft[2]}, {}};
+  cross(nv, ft, out.n_x_ft);
+  return out;
+}
+
 } // namespace
 
 double Engine3d::minimum_period(const Balls3d& balls) {
@@ -229,16 +245,11 @@ void Engine3d::apply_pair_forces(size_t n) {
   for (size_t c = 0; c < n; ++c) {
     const uint32_t i = pairs_[c].i;
     const uint32_t j = pairs_[c].j;
-    const double* nv = batch.normal.data() + 3 * c;
-    const double* ft = batch.force_tangential.data() + 3 * c;
+    const ContactForce3d force = contact_force(batch, c);
     const double* roll = batch.torque_rolling.data() + 3 * c;
-    const double fn = batch.force_normal[c];
-    const double f[3] = {fn * nv[0] + ft[0], fn * nv[1] + ft[1], fn * nv[2] + ft[2]};
-    double n_x_ft[3];
-    cross(nv, ft, n_x_ft);
     const double half = 0.5 * batch.overlap[c];
-    add_contact_to_ball(i, f, balls_.radius[i] - half, n_x_ft, roll, 1.0);
-    add_contact_to_ball(j, f, balls_.radius[j] - half, n_x_ft, roll, -1.0);
+    add_contact_to_ball(i, force.f, balls_.radius[i] - half, force.n_x_ft, roll, 1.0);
+    add_contact_to_ball(j, force.f, balls_.radius[j] - half, force.n_x_ft, roll, -1.0);
     batch.book_work(c, ledger_.dissipated[ball_ball]);
     output_sum += batch.output_sum(c);
     std::copy_n(batch.history.data() + c * width, width,
@@ -336,16 +347,11 @@ void Engine3d::apply_liner_forces(double elapsed) {
   double output_sum = 0.0;
   for (size_t c = 0; c < walls_.size(); ++c) {
     const WallContact3d& w = walls_[c];
-    const double* nv = batch.normal.data() + 3 * c;
-    const double* ft = batch.force_tangential.data() + 3 * c;
+    const ContactForce3d force = contact_force(batch, c);
     const double* roll = batch.torque_rolling.data() + 3 * c;
-    const double fn = batch.force_normal[c];
-    const double f[3] = {fn * nv[0] + ft[0], fn * nv[1] + ft[1], fn * nv[2] + ft[2]};
-    double n_x_ft[3];
-    cross(nv, ft, n_x_ft);
-    add_contact_to_ball(w.ball, f, balls_.radius[w.ball] - 0.5 * batch.overlap[c], n_x_ft, roll,
-                        1.0);
-    liner_torque += w.cx * f[1] - w.cy * f[0] + roll[2];
+    add_contact_to_ball(w.ball, force.f, balls_.radius[w.ball] - 0.5 * batch.overlap[c],
+                        force.n_x_ft, roll, 1.0);
+    liner_torque += w.cx * force.f[1] - w.cy * force.f[0] + roll[2];
     batch.book_work(c, ledger_.dissipated[liner_pair_class(w.surface)]);
     output_sum += batch.output_sum(c);
   }
