@@ -26,6 +26,20 @@ SceneSpec Scene::resolve() const {
   return load_scene(document(), source, base_dir, overrides);
 }
 
+namespace {
+
+// The observers with CSV files (millsim.run reads them back) that the scene switches on.
+std::vector<std::string> observers_on(const Scene& s) {
+  const OutputOptions o = s.resolve().output;
+  std::vector<std::string> on;
+  if (o.impact_spectra) on.emplace_back("impact_spectra");
+  if (o.wear_map) on.emplace_back("wear_map");
+  if (o.charge_profile) on.emplace_back("charge_profile");
+  return on;
+}
+
+} // namespace
+
 void bind_scene(py::module_& m) {
   py::class_<Scene>(m, "Scene", "A mill scene: the keys of a scene file (docs: README, Scene keys)")
       .def_static(
@@ -87,17 +101,8 @@ void bind_scene(py::module_& m) {
           },
           "Checks every key as `millsim check` does; returns the resolved scene (defaults filled "
           "in) as a dict, or raises SceneError naming file, line and key")
-      .def(
-          "_observers",
-          [](const Scene& s) {
-            const OutputOptions o = s.resolve().output;
-            std::vector<std::string> on;
-            if (o.impact_spectra) on.emplace_back("impact_spectra");
-            if (o.wear_map) on.emplace_back("wear_map");
-            if (o.charge_profile) on.emplace_back("charge_profile");
-            return on;
-          },
-          "The observers with CSV files that the scene switches on (output.*)")
+      .def("_observers", &observers_on,
+           "The observers with CSV files that the scene switches on (output.*)")
       .def_property_readonly("source", [](const Scene& s) { return s.source; })
       .def(
           "to_dict", [](const Scene& s) { return to_python(s.document()); },
