@@ -4,9 +4,31 @@
 #include <fmt/os.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 
 namespace millsim_bench {
+
+GeneratorArgs generator_args(int argc, char** argv) {
+  if (argc < 3) {
+    fmt::print(stderr, "usage: {} OUT_DIR STEPS [ARC_PIECES] [scene.toml]\n", argv[0]);
+    std::exit(2);
+  }
+  GeneratorArgs a{argv[1], std::stol(argv[2]), argc > 3 ? std::stoi(argv[3]) : 30,
+                  argc > 4 ? std::optional<std::string>(argv[4]) : std::nullopt};
+  std::filesystem::create_directories(a.dir);
+  return a;
+}
+
+std::map<double, int> types_by_radius(const double* radius, long count) {
+  std::map<double, int> types;
+  for (long i = 0; i < count; ++i)
+    types.emplace(radius[i], 0);
+  int type = 0;
+  for (auto& [r, t] : types)
+    t = ++type;
+  return types;
+}
 
 std::vector<Point> polygon_of(const std::vector<millsim_primitive>& outline, int pieces) {
   std::vector<Point> out;

@@ -9,10 +9,24 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace millsim_bench {
+
+// The generators' command line: OUT_DIR STEPS [ARC_PIECES] [scene.toml]; the output
+// directory is made. Prints the usage and exits 2 when it is short.
+struct GeneratorArgs {
+  std::filesystem::path dir;
+  long steps;
+  int pieces;                     // chords per arc of the STL (default 30)
+  std::optional<std::string> scene_file;
+};
+GeneratorArgs generator_args(int argc, char** argv);
+
+// Types 1, 2, ... of the balls by radius (the size classes), ascending.
+std::map<double, int> types_by_radius(const double* radius, long count);
 
 struct Point {
   double x, y;

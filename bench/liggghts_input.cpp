@@ -27,17 +27,7 @@
 using namespace millsim_bench;
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    fmt::print(stderr, "usage: {} OUT_DIR STEPS [ARC_PIECES] [scene.toml]\n", argv[0]);
-    return 2;
-  }
-  const std::filesystem::path dir = argv[1];
-  const long steps = std::stol(argv[2]);
-  const int pieces = argc > 3 ? std::stoi(argv[3]) : 30;
-  const std::optional<std::string> scene_file =
-      argc > 4 ? std::optional<std::string>(argv[4]) : std::nullopt;
-  std::filesystem::create_directories(dir);
-
+  const auto [dir, steps, pieces, scene_file] = generator_args(argc, argv);
   const auto doc = scene_file ? millsim::parse_scene_file(*scene_file)
                               : millsim::parse_scene_text(millsim::standard_scene_text(), "standard");
   const auto scene = millsim::resolve_scene(doc, scene_file.value_or("standard"), ".");
@@ -53,14 +43,9 @@ int main(int argc, char** argv) {
 
   // Ball types by radius (the size classes); type count + 1 is the liner.
   const millsim::Balls& b = settled.balls();
-  std::map<double, int> type_of_radius;
-  for (Eigen::Index i = 0; i < b.size(); ++i)
-    type_of_radius.emplace(b.radius[i], 0);
-  int types = 0;
+  std::map<double, int> type_of_radius = types_by_radius(b.radius.data(), b.size());
   std::map<int, double> mass_of_type;
-  for (auto& [r, t] : type_of_radius)
-    t = ++types;
-  const int wall_type = types + 1;
+  const int wall_type = static_cast<int>(type_of_radius.size()) + 1;
   const double density = scene.charge.density;
   const double outer = settled.liner()->outer_radius();
   const double h = 0.05 * outer; // half thickness of the extruded shell [m]

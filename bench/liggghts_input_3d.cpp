@@ -27,17 +27,9 @@
 using namespace millsim_bench;
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    fmt::print(stderr, "usage: {} OUT_DIR STEPS [ARC_PIECES] [scene.toml]\n", argv[0]);
-    return 2;
-  }
-  const std::filesystem::path dir = argv[1];
-  const long steps = std::stol(argv[2]);
-  const int pieces = argc > 3 ? std::stoi(argv[3]) : 30;
+  const auto [dir, steps, pieces, scene_given] = generator_args(argc, argv);
   const std::string scene_file =
-      argc > 4 ? argv[4] : MILLSIM_SOURCE_DIR "/examples/scenes/standard_slab_3d.toml";
-  std::filesystem::create_directories(dir);
-
+      scene_given.value_or(MILLSIM_SOURCE_DIR "/examples/scenes/standard_slab_3d.toml");
   const auto scene = millsim::load_scene(scene_file, {});
   if (scene.model != millsim::ModelKind::slab_3d ||
       scene.contact.plugin->name() != "linear_spring_dashpot" ||
@@ -53,13 +45,8 @@ int main(int argc, char** argv) {
 
   // Sphere types by radius (the size classes); type count + 1 is the liner.
   const millsim::Balls3d& b = engine.balls();
-  std::map<double, int> type_of_radius;
-  for (Eigen::Index i = 0; i < b.size(); ++i)
-    type_of_radius.emplace(b.radius[i], 0);
-  int types = 0;
-  for (auto& [r, t] : type_of_radius)
-    t = ++types;
-  const int wall_type = types + 1;
+  std::map<double, int> type_of_radius = types_by_radius(b.radius.data(), b.size());
+  const int wall_type = static_cast<int>(type_of_radius.size()) + 1;
   std::map<int, double> mass_of_type;
   const double outer = engine.liner()->outer_radius();
   const double period = engine.period(); // the spheres' z lie in [0, period)
