@@ -10,6 +10,7 @@ add_subdirectory(law_plugins)
 add_executable(millsim_tests
   test_linear_law.cpp
   test_contact_laws.cpp
+  test_sdk_params.cpp
   test_in_process_law.cpp
   test_contact_laws_3d.cpp
   test_hertz_mindlin.cpp

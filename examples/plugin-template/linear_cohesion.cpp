@@ -22,6 +22,8 @@
 
 namespace {
 
+using millsim::sdk::param;
+
 struct LinearCohesion {
   // Identity: `name` must equal the library's file stem and the scene's `contact.law`.
   static constexpr const char* name = "linear_cohesion";
@@ -33,7 +35,9 @@ struct LinearCohesion {
 
   // The scene keys the law reads under [contact], in this order: name, SI unit, one-line doc,
   // default, lower and upper bound, flags. millsim validates the scene against these before
-  // the law sees a value, and `millsim plugins` lists them.
+  // the law sees a value, and `millsim plugins` lists them. millsim/sdk_params.hpp has rows
+  // that many laws share (friction_param() here; restitution_param() flags the restitution
+  // for the host to calibrate, which this law's cohesion would spoil).
   static constexpr millsim_param_spec params[] = {
       {"normal_stiffness", "N/m", "normal spring constant k_n", 4.0e5, 0.0, millsim::sdk::unbounded,
        MILLSIM_PARAM_MIN_EXCLUSIVE},
@@ -41,7 +45,7 @@ struct LinearCohesion {
        MILLSIM_PARAM_MIN_EXCLUSIVE},
       {"restitution", "1", "coefficient of restitution of a normal impact without cohesion", 0.5,
        0.0, 1.0, MILLSIM_PARAM_MIN_EXCLUSIVE},
-      {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},
+      millsim::sdk::friction_param(),
       {"cohesion_force", "N", "constant attraction f_c while the bodies overlap", 0.0, 0.0,
        millsim::sdk::unbounded, 0},
   };
@@ -72,11 +76,13 @@ struct LinearCohesion {
   // `values` are the parameters in the order of `params`, already checked against their
   // bounds. Return an error message to refuse a combination, or "" to accept.
   static std::string prepare(const double* values, Prepared& p) {
-    p.k_n = values[0];
-    p.k_t = values[1];
-    p.zeta = millsim::sdk::damping_ratio_from_restitution(values[2]);
-    p.mu = values[3];
-    p.f_c = values[4];
+    // Values come in params[] order; param<>() finds a name's place at compile time.
+    p.k_n = values[param<LinearCohesion>("normal_stiffness")];
+    p.k_t = values[param<LinearCohesion>("shear_stiffness")];
+    p.zeta = millsim::sdk::damping_ratio_from_restitution(
+        values[param<LinearCohesion>("restitution")]);
+    p.mu = values[param<LinearCohesion>("friction")];
+    p.f_c = values[param<LinearCohesion>("cohesion_force")];
     return {};
   }
 

@@ -14,6 +14,8 @@
 
 namespace {
 
+using millsim::sdk::param;
+
 struct RectangularLifters {
   static constexpr const char* name = "rectangular_lifters";
   static constexpr const char* version = "1.0.0";
@@ -22,21 +24,19 @@ struct RectangularLifters {
   static constexpr const char* reference = "Datta, Mishra & Rajamani (1999), Table 2";
 
   static constexpr millsim_param_spec params[] = {
-      {"count", "1", "number of lifters, evenly spaced; 0 for a smooth shell", 8.0, 0.0, 1000.0,
-       MILLSIM_PARAM_INTEGER},
+      millsim::sdk::lifter_count_param(),
       {"height", "m", "lifter height, measured from the chord between its base corners", 0.00635,
        0.0, millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
       {"width", "m", "lifter width (chord between its base corners)", 0.1016, 0.0,
        millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
-      {"offset", "rad", "angle of the first lifter's centre line from the +x axis", 0.0,
-       -millsim::sdk::unbounded, millsim::sdk::unbounded, 0},
+      millsim::sdk::lifter_offset_param(),
   };
 
   static std::string build(const double* values, double r, std::vector<millsim_primitive>& out) {
-    const int count = static_cast<int>(values[0]);
-    const double height = values[1];
-    const double width = values[2];
-    const double offset = values[3];
+    const int count = static_cast<int>(values[param<RectangularLifters>("count")]);
+    const double height = values[param<RectangularLifters>("height")];
+    const double width = values[param<RectangularLifters>("width")];
+    const double offset = values[param<RectangularLifters>("offset")];
     if (count == 0) {
       out = millsim::sdk::lifter_ring(r, 0, 0.0, 0.0, {});
       return {};

@@ -15,6 +15,8 @@
 
 namespace {
 
+using millsim::sdk::param;
+
 struct SemicircularLifters {
   static constexpr const char* name = "semicircular_lifters";
   static constexpr const char* version = "1.0.0";
@@ -23,21 +25,19 @@ struct SemicircularLifters {
   static constexpr const char* reference = "Datta, Mishra & Rajamani (1999), lifter shape study";
 
   static constexpr millsim_param_spec params[] = {
-      {"count", "1", "number of lifters, evenly spaced; 0 for a smooth shell", 8.0, 0.0, 1000.0,
-       MILLSIM_PARAM_INTEGER},
+      millsim::sdk::lifter_count_param(),
       {"height", "m", "height of the arc's top above the chord, at most base_width / 2", 0.0255,
        0.0, millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
       {"base_width", "m", "width of the base (chord between the base corners on the shell)", 0.051,
        0.0, millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
-      {"offset", "rad", "angle of the first lifter's centre line from the +x axis", 0.0,
-       -millsim::sdk::unbounded, millsim::sdk::unbounded, 0},
+      millsim::sdk::lifter_offset_param(),
   };
 
   static std::string build(const double* values, double r, std::vector<millsim_primitive>& out) {
-    const int count = static_cast<int>(values[0]);
-    const double height = values[1];
-    const double base_width = values[2];
-    const double offset = values[3];
+    const int count = static_cast<int>(values[param<SemicircularLifters>("count")]);
+    const double height = values[param<SemicircularLifters>("height")];
+    const double base_width = values[param<SemicircularLifters>("base_width")];
+    const double offset = values[param<SemicircularLifters>("offset")];
     if (count == 0) {
       out = millsim::sdk::lifter_ring(r, 0, 0.0, 0.0, {});
       return {};

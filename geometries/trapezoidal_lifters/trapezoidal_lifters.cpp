@@ -14,6 +14,8 @@
 
 namespace {
 
+using millsim::sdk::param;
+
 struct TrapezoidalLifters {
   static constexpr const char* name = "trapezoidal_lifters";
   static constexpr const char* version = "1.0.0";
@@ -22,24 +24,22 @@ struct TrapezoidalLifters {
   static constexpr const char* reference = "Datta, Mishra & Rajamani (1999), lifter shape study";
 
   static constexpr millsim_param_spec params[] = {
-      {"count", "1", "number of lifters, evenly spaced; 0 for a smooth shell", 8.0, 0.0, 1000.0,
-       MILLSIM_PARAM_INTEGER},
+      millsim::sdk::lifter_count_param(),
       {"height", "m", "lifter height, measured from the chord between its base corners", 0.025, 0.0,
        millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
       {"base_width", "m", "width of the base (chord between the base corners on the shell)", 0.051,
        0.0, millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
       {"top_width", "m", "width of the top face, at most base_width", 0.0255, 0.0,
        millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE},
-      {"offset", "rad", "angle of the first lifter's centre line from the +x axis", 0.0,
-       -millsim::sdk::unbounded, millsim::sdk::unbounded, 0},
+      millsim::sdk::lifter_offset_param(),
   };
 
   static std::string build(const double* values, double r, std::vector<millsim_primitive>& out) {
-    const int count = static_cast<int>(values[0]);
-    const double height = values[1];
-    const double base_width = values[2];
-    const double top_width = values[3];
-    const double offset = values[4];
+    const int count = static_cast<int>(values[param<TrapezoidalLifters>("count")]);
+    const double height = values[param<TrapezoidalLifters>("height")];
+    const double base_width = values[param<TrapezoidalLifters>("base_width")];
+    const double top_width = values[param<TrapezoidalLifters>("top_width")];
+    const double offset = values[param<TrapezoidalLifters>("offset")];
     if (count == 0) {
       out = millsim::sdk::lifter_ring(r, 0, 0.0, 0.0, {});
       return {};

@@ -55,6 +55,8 @@
 
 namespace {
 
+using millsim::sdk::param;
+
 struct HertzMindlin {
   static constexpr const char* name = "hertz_mindlin";
   static constexpr const char* version = "1.3.0";
@@ -69,15 +71,10 @@ struct HertzMindlin {
        millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL},
       {"poisson_ratio", "1", "Poisson's ratio nu of the material", 0.3, -1.0, 0.5,
        MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL},
-      {"restitution", "1", "coefficient of restitution of a normal impact (realised)", 0.5, 0.0,
-       1.0, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_RESTITUTION},
-      {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},
-      {"rolling_friction", "1",
-       "rolling resistance mu_r: torque mu_r F_n r_eff against the relative spin (0: off)", 0.0,
-       0.0, millsim::sdk::unbounded, 0},
-      {"clamp_normal_force", "1",
-       "1: the normal force is clamped at zero, contacts never pull; 0: not clamped", 0.0, 0.0,
-       1.0, MILLSIM_PARAM_INTEGER},
+      millsim::sdk::restitution_param(),
+      millsim::sdk::friction_param(),
+      millsim::sdk::rolling_friction_param(),
+      millsim::sdk::clamp_normal_force_param(),
   };
 
   static constexpr millsim_history_spec history[] = {
@@ -103,13 +100,13 @@ struct HertzMindlin {
   };
 
   static std::string prepare(const double* values, Prepared& p) {
-    const double e_modulus = values[0];
-    const double nu = values[1];
+    const double e_modulus = values[param<HertzMindlin>("youngs_modulus")];
+    const double nu = values[param<HertzMindlin>("poisson_ratio")];
     const double shear_modulus = e_modulus / (2.0 * (1.0 + nu));
     p.e_star = e_modulus / (2.0 * (1.0 - nu * nu));
     p.g_star = shear_modulus / (2.0 * (2.0 - nu));
-    const double log_e = std::log(values[2]);
-    p.clamp = values[5];
+    const double log_e = std::log(values[param<HertzMindlin>("restitution")]);
+    p.clamp = values[param<HertzMindlin>("clamp_normal_force")];
     // Unclamped: the closed form, bounded by sqrt(5). Clamped: the host calibrates the input
     // anyway, so it only has to be a monotone handle that reaches over-critical damping
     // (alpha -> infinity as e -> 0), which low restitutions need once the force is clamped.
@@ -117,8 +114,8 @@ struct HertzMindlin {
     p.alpha = std::sqrt(5.0) * -log_e /
               (p.clamp != 0.0 ? pi : std::sqrt(pi * pi + log_e * log_e));
     p.alpha_t = std::sqrt(2.0 / 3.0) * p.alpha;
-    p.mu = values[3];
-    p.mu_r = values[4];
+    p.mu = values[param<HertzMindlin>("friction")];
+    p.mu_r = values[param<HertzMindlin>("rolling_friction")];
     return {};
   }
 

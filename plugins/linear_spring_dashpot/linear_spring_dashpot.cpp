@@ -51,6 +51,8 @@
 
 namespace {
 
+using millsim::sdk::param;
+
 struct LinearSpringDashpot {
   static constexpr const char* name = "linear_spring_dashpot";
   static constexpr const char* version = "1.3.0";
@@ -67,15 +69,10 @@ struct LinearSpringDashpot {
       {"shear_stiffness", "N/m", "shear spring constant k_t", 3.0e5, 0.0, millsim::sdk::unbounded,
        MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL |
            MILLSIM_PARAM_COMBINE_HARMONIC},
-      {"restitution", "1", "coefficient of restitution of a normal impact (realised)", 0.5, 0.0,
-       1.0, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_RESTITUTION},
-      {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},
-      {"rolling_friction", "1",
-       "rolling resistance mu_r: torque mu_r F_n r_eff against the relative spin (0: off)", 0.0,
-       0.0, millsim::sdk::unbounded, 0},
-      {"clamp_normal_force", "1",
-       "1: the normal force is clamped at zero, contacts never pull; 0: not clamped", 0.0, 0.0,
-       1.0, MILLSIM_PARAM_INTEGER},
+      millsim::sdk::restitution_param(),
+      millsim::sdk::friction_param(),
+      millsim::sdk::rolling_friction_param(),
+      millsim::sdk::clamp_normal_force_param(),
   };
 
   static constexpr millsim_history_spec history[] = {
@@ -98,16 +95,17 @@ struct LinearSpringDashpot {
   };
 
   static std::string prepare(const double* values, Prepared& p) {
-    p.k_n = values[0];
-    p.k_t = values[1];
-    p.clamp = values[5];
+    p.k_n = values[param<LinearSpringDashpot>("normal_stiffness")];
+    p.k_t = values[param<LinearSpringDashpot>("shear_stiffness")];
+    p.clamp = values[param<LinearSpringDashpot>("clamp_normal_force")];
     // Unclamped: the closed form (zeta < 1). Clamped: the host calibrates the input anyway,
     // so it only has to be a monotone handle that reaches over-critical damping (zeta -> infinity
     // as e -> 0), which restitutions below 0.136 need once the force is clamped.
-    p.zeta = p.clamp != 0.0 ? -std::log(values[2]) / std::numbers::pi
-                            : millsim::sdk::damping_ratio_from_restitution(values[2]);
-    p.mu = values[3];
-    p.mu_r = values[4];
+    const double e = values[param<LinearSpringDashpot>("restitution")];
+    p.zeta = p.clamp != 0.0 ? -std::log(e) / std::numbers::pi
+                            : millsim::sdk::damping_ratio_from_restitution(e);
+    p.mu = values[param<LinearSpringDashpot>("friction")];
+    p.mu_r = values[param<LinearSpringDashpot>("rolling_friction")];
     return {};
   }
 

@@ -34,6 +34,8 @@
 
 namespace {
 
+using millsim::sdk::param;
+
 struct WaltonBraun {
   static constexpr const char* name = "walton_braun";
   static constexpr const char* version = "1.1.0";
@@ -47,13 +49,12 @@ struct WaltonBraun {
       {"loading_stiffness", "N/m", "normal spring constant k1 while loading", 4.0e5, 0.0,
        millsim::sdk::unbounded, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL |
            MILLSIM_PARAM_COMBINE_HARMONIC},
-      {"restitution", "1",
-       "coefficient of restitution of a normal impact: unloading stiffness k2 = k1 / e^2", 0.5,
-       0.0, 1.0, MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_RESTITUTION},
+      millsim::sdk::restitution_param(
+          "coefficient of restitution of a normal impact: unloading stiffness k2 = k1 / e^2"),
       {"shear_stiffness", "N/m", "shear spring constant k_t", 3.0e5, 0.0, millsim::sdk::unbounded,
        MILLSIM_PARAM_MIN_EXCLUSIVE | MILLSIM_PARAM_MATERIAL |
            MILLSIM_PARAM_COMBINE_HARMONIC},
-      {"friction", "1", "Coulomb friction coefficient mu", 0.6, 0.0, millsim::sdk::unbounded, 0},
+      millsim::sdk::friction_param(),
   };
 
   static constexpr millsim_history_spec history[] = {
@@ -76,10 +77,11 @@ struct WaltonBraun {
   };
 
   static std::string prepare(const double* values, Prepared& p) {
-    p.k1 = values[0];
-    p.k2 = values[0] / (values[1] * values[1]);
-    p.k_t = values[2];
-    p.mu = values[3];
+    const double e = values[param<WaltonBraun>("restitution")];
+    p.k1 = values[param<WaltonBraun>("loading_stiffness")];
+    p.k2 = p.k1 / (e * e);
+    p.k_t = values[param<WaltonBraun>("shear_stiffness")];
+    p.mu = values[param<WaltonBraun>("friction")];
     return {};
   }
 

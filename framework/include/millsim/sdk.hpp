@@ -38,6 +38,7 @@
 #pragma once
 
 #include <millsim/plugin_api.h>
+#include <millsim/sdk_params.hpp>
 #include <millsim/sdk_vec3.hpp>
 
 #include <algorithm>
