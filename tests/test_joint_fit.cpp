@@ -127,6 +127,54 @@ TEST(CalibrateMillsCli, SyntheticMeasurementsGiveAPosteriorThatHoldsTheHiddenVal
             std::string::npos);
 }
 
+// Gross "measurements" (no-load + net / 0.9, as summary.json gives them) fitted on the gross
+// basis: the hidden friction comes back. Compared with the net power instead, the fit would
+// have to explain the no-load power and the drive losses (about 0.03 kW of 0.08 here) by
+// friction alone and would miss.
+TEST(CalibrateMillsCli, GrossMeasurementsAreFittedOnTheGrossBasis) {
+  const auto dir = test::fresh_test_dir("calibrate_mills_gross_fit");
+  std::filesystem::create_directories(dir);
+  const std::string mill = test::read_text(MILLSIM_SOURCE_DIR "/tests/scenes/small_mill.toml") +
+                           "\n[power]\nno_load = \"morrell\"\ndrive_efficiency = 0.9\n";
+  std::ofstream(dir / "a.toml") << mill;
+  std::string bigger = mill;
+  bigger.replace(bigger.find("diameter = 0.254"), 16, "diameter = 0.300");
+  std::ofstream(dir / "b.toml") << bigger;
+  std::string table;
+  for (const char* name : {"a", "b"}) {
+    const auto out = dir / (std::string("truth_") + name);
+    const auto r = test::run_millsim("run " + (dir / (std::string(name) + ".toml")).string() +
+                                     " --set contact.friction=0.45 --set run.seed=99 --output " +
+                                     out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string summary = test::read_text(out / "summary.json");
+    const double gross = test::json_number(summary, "gross_kw");
+    ASSERT_GT(gross, test::json_number(summary, "power_kw") / 0.9);
+    table += fmt::format("[[mill]]\nscene = \"{}.toml\"\nmeasured_kw = {}\nuncertainty_kw = {}\n"
+                         "basis = \"gross\"\n",
+                         name, gross, 0.02 * gross);
+  }
+  std::ofstream(dir / "mills.toml") << table;
+  const auto r = test::run_millsim("calibrate mills " + (dir / "mills.toml").string() +
+                                   " --parameter contact.friction=0.2,0.8 --samples 12 --jobs 2"
+                                   " --output " + (dir / "fit").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string json = test::read_text(dir / "fit" / "calibration.json");
+  const double mean = test::json_number(json, "mean"), sd = test::json_number(json, "sd");
+  EXPECT_GT(sd, 0.0);
+  EXPECT_LT(std::abs(mean - 0.45), 2.5 * sd) << json;
+  // Friction is weakly identified on these small mills, so the residuals are the sharper
+  // check: each within 2.5 combined sd (on the net basis they would be about 15 sd off).
+  for (const char* name : {"\"a.toml\"", "\"b.toml\""}) {
+    const std::string mill_json = json.substr(json.find(name));
+    EXPECT_NE(mill_json.find("\"basis\" : \"gross\""), std::string::npos) << json;
+    const double residual = test::json_number(mill_json, "residual_kw");
+    const double spread = std::hypot(test::json_number(mill_json, "uncertainty_kw"),
+                                     test::json_number(mill_json, "surface_sd_kw"));
+    EXPECT_LT(std::abs(residual), 2.5 * spread) << name << json;
+  }
+}
+
 TEST(CalibrateMillsCli, AGrossMeasurementIsRefusedNamingItsLine) {
   const auto dir = test::fresh_test_dir("calibrate_mills_gross");
   std::filesystem::create_directories(dir);

@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -179,6 +182,60 @@ TEST(Sweep, ACaseThatBlowsUpIsRecordedAndTheOthersFinish) {
   const CliResult again =
       run_millsim("sweep " + (dir / "study.toml").string() + " -o " + (dir / "out").string());
   EXPECT_NE(again.output.find("(2 found finished)"), std::string::npos) << again.output;
+  fs::remove_all(dir);
+}
+
+// The fields of a CSV line; a quoted field may hold commas (no doubled quotes here).
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (const char c : line) {
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      out.emplace_back();
+    else
+      out.back().push_back(c);
+  }
+  return out;
+}
+
+// A case whose scene names a no-load model gets its gross power in results.csv, from its own
+// net power by gross = no_load + net / drive_efficiency; a case without one leaves it empty.
+TEST(Sweep, GrossColumnsHoldEachCasesGrossPower) {
+  const fs::path dir = fresh_dir("gross");
+  fs::create_directories(dir);
+  std::ofstream(dir / "study.toml")
+      << "base = \"" << small_mill << "\"\n[[axis]]\nkey = \"power\"\nvalues = [\n"
+      << "  {no_load = \"morrell\", drive_efficiency = 0.8},\n  {no_load = \"none\"},\n]\n";
+  const CliResult r =
+      run_millsim("sweep " + (dir / "study.toml").string() + " -j 1 -o " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::stringstream csv(read_text(dir / "out" / "results.csv"));
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string> header = fields(line);
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(at, header.end()) << name << " in " << line;
+    return static_cast<size_t>(at - header.begin());
+  };
+  EXPECT_EQ(header.back(), "wall_s");
+  const size_t net = column("power_kw"), net_ci = column("power_kw_ci95");
+  const size_t gross = column("gross_kw"), gross_ci = column("gross_kw_ci95");
+  // Morrell's no-load power of the 0.254 x 0.292 m mill at 60 % of critical, flat ends.
+  const double no_load = 1.68 * std::pow(0.254, 2.05) * std::pow(0.6 * 0.292, 0.82);
+  std::getline(csv, line);
+  const std::vector<std::string> with_model = fields(line);
+  ASSERT_EQ(with_model.size(), header.size()) << line;
+  EXPECT_NEAR(std::stod(with_model[gross]), no_load + std::stod(with_model[net]) / 0.8, 1e-12);
+  EXPECT_NEAR(std::stod(with_model[gross_ci]), std::stod(with_model[net_ci]) / 0.8, 1e-12);
+  std::getline(csv, line);
+  const std::vector<std::string> without = fields(line);
+  ASSERT_EQ(without.size(), header.size()) << line;
+  EXPECT_EQ(without[gross], "");
+  EXPECT_EQ(without[gross_ci], "");
+  EXPECT_FALSE(without[net].empty());
   fs::remove_all(dir);
 }
 

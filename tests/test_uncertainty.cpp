@@ -318,6 +318,31 @@ TEST(ValidateCli, EveryScenePredictedAndComparedOnTheMeasurementsBasis) {
   EXPECT_DOUBLE_EQ(std::stod(rows[1][column("mill_diameter_m")]), 0.254);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "parity.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "b_gross" / "prediction.json"));
+  // Each sample's gross power beside its net power in samples.csv, only where it was asked for.
+  EXPECT_EQ(test::read_text(dir / "out" / "a_net" / "samples.csv").find("gross_kw"), std::string::npos);
+  std::ifstream samples(dir / "out" / "b_gross" / "samples.csv");
+  std::vector<std::vector<std::string>> sample_rows;
+  for (std::string line; std::getline(samples, line);) {
+    sample_rows.emplace_back();
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) sample_rows.back().push_back(f);
+  }
+  ASSERT_GE(sample_rows.size(), 2u);
+  const auto& sample_header = sample_rows[0];
+  const auto sample_column = [&](const std::string& name) {
+    const auto at = std::find(sample_header.begin(), sample_header.end(), name);
+    EXPECT_NE(at, sample_header.end()) << name;
+    return static_cast<size_t>(at - sample_header.begin());
+  };
+  const size_t net_kw = sample_column("power_kw"), net_ci = sample_column("power_kw_ci95");
+  const size_t gross_kw = sample_column("gross_kw"), gross_ci = sample_column("gross_kw_ci95");
+  for (size_t r = 1; r < sample_rows.size(); ++r) {
+    ASSERT_EQ(sample_rows[r].size(), sample_header.size());
+    const double n = std::stod(sample_rows[r][net_kw]);
+    EXPECT_NEAR(std::stod(sample_rows[r][gross_kw]), morrell_no_load_kw(0.254, 0.6, 0.292, 0.0) + n / 0.9,
+                1e-12);
+    EXPECT_NEAR(std::stod(sample_rows[r][gross_ci]), std::stod(sample_rows[r][net_ci]) / 0.9, 1e-12);
+  }
 }
 
 TEST(ValidateCli, AGrossMeasurementWithoutANoLoadModelIsRefusedBeforeAnyRun) {

@@ -51,9 +51,10 @@ CaseOutcome outcome_from(const std::string& message) {
 
 std::string all_rows(const StudySpec& study, const std::vector<StudyCase>& cases,
                      const std::vector<std::optional<CaseOutcome>>& outcomes) {
-  std::string text = results_header(study);
+  const bool gross = has_gross_columns(cases);
+  std::string text = results_header(study, gross);
   for (size_t k = 0; k < cases.size(); ++k)
-    if (outcomes[k]) text += results_row(cases[k], *outcomes[k]);
+    if (outcomes[k]) text += results_row(cases[k], *outcomes[k], gross);
   return text;
 }
 
@@ -106,6 +107,7 @@ std::vector<CaseOutcome> run_sweep(const StudySpec& study, const std::vector<Stu
   const bool root = transport.rank() == 0;
 
   DistinctRuns distinct = distinct_runs(cases);
+  const bool gross_columns = has_gross_columns(cases);
   const std::vector<int>& runs = distinct.runs;
   std::vector<std::optional<CaseOutcome>> outcomes(cases.size());
   std::vector<int> pending;
@@ -135,7 +137,7 @@ std::vector<CaseOutcome> run_sweep(const StudySpec& study, const std::vector<Stu
     store_outcome(options.output, o);
     for (const size_t j : distinct.cases_of.at(o.id)) {
       outcomes[j] = o;
-      csv << results_row(cases[j], o);
+      csv << results_row(cases[j], o, gross_columns);
     }
     csv.flush();
     ++done;

@@ -198,7 +198,8 @@ void write_prediction(const std::filesystem::path& dir, const PredictionDesign& 
   for (const std::string& key : p.keys) csv.append(",").append(csv_field(key));
   for (const std::string& key : p.keys)
     csv.append(",").append(csv_field(fmt::format("{} (design coordinate)", key)));
-  csv += ",run.seed,status,power_kw,power_kw_ci95,bond_kw,torque_arm_kw\n";
+  csv += ",run.seed,status,power_kw,power_kw_ci95,bond_kw,torque_arm_kw";
+  csv += p.gross_kw ? ",gross_kw,gross_kw_ci95\n" : "\n";
   for (size_t c = 0; c < cases.size(); ++c) {
     csv += std::to_string(cases[c].number);
     for (size_t i = 0; i < p.keys.size(); ++i)
@@ -207,9 +208,15 @@ void write_prediction(const std::filesystem::path& dir, const PredictionDesign& 
       csv.append(",").append(exact_number_text(design.coordinates[c][i]));
     const EmpiricalPower e = empirical_power(cases[c].scene);
     const auto number = [&](double x) { return outcomes[c].ok ? exact_number_text(x) : std::string(); };
-    csv += fmt::format(",{},{},{},{},{},{}\n", cases[c].seed, outcomes[c].ok ? "ok" : "unstable",
+    csv += fmt::format(",{},{},{},{},{},{}", cases[c].seed, outcomes[c].ok ? "ok" : "unstable",
                        number(outcomes[c].power_kw), number(outcomes[c].power_kw_ci95),
                        exact_number_text(e.bond_w / 1000.0), exact_number_text(e.torque_arm_w / 1000.0));
+    if (p.gross_kw) {
+      const auto g = gross_power(cases[c].scene, outcomes[c].power_kw);
+      csv += fmt::format(",{},{}", g ? number(g->gross_kw) : std::string(),
+                         g ? number(gross_interval_kw(*g, outcomes[c].power_kw_ci95)) : std::string());
+    }
+    csv += "\n";
   }
   write_file_atomically(dir / "samples.csv", csv);
   write_histogram(dir / "prediction.png", p);
