@@ -1,6 +1,6 @@
 // Checkpoints of the 3D engine: a restored engine steps on bit for bit as the saved one, an
-// interrupted or killed slab run resumes to the uninterrupted power.csv and settled bed, and
-// a checkpoint of the other engine is refused by name.
+// interrupted or killed slab or whole-mill run resumes to the uninterrupted power.csv and
+// settled bed, and a checkpoint of the other engine is refused by name.
 #include "cli_support.hpp"
 #include "core/engine.hpp"
 #include "run/checkpoint.hpp"
@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <string>
@@ -21,6 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 const std::string small_slab = MILLSIM_SOURCE_DIR "/tests/scenes/small_slab.toml";
 const std::string small_mill = MILLSIM_SOURCE_DIR "/tests/scenes/small_mill.toml";
+const std::string small_mill_3d = MILLSIM_SOURCE_DIR "/tests/scenes/small_mill_3d.toml";
 
 bool same_state(const Balls3d& a, const Balls3d& b) {
   using Pair = std::pair<const Eigen::ArrayXd*, const Eigen::ArrayXd*>;
@@ -34,8 +36,8 @@ bool same_state(const Balls3d& a, const Balls3d& b) {
 
 // Saved mid-run (turning, contacts and histories in flight) and restored into a fresh
 // engine of the same set-up: both then take the same steps to the same bits.
-TEST(SlabCheckpoint, RestoredEngineStepsOnBitForBit) {
-  const MillModel model = build_mill(load_scene(small_slab, {}));
+void restored_engine_steps_on_bit_for_bit(const std::string& scene) {
+  const MillModel model = build_mill(load_scene(scene, {}));
   Engine3d a(*model.setup_3d);
   for (int k = 0; k < 3000; ++k) // falling and first contacts
     a.step();
@@ -43,6 +45,16 @@ TEST(SlabCheckpoint, RestoredEngineStepsOnBitForBit) {
   for (int k = 0; k < 500; ++k)
     a.step();
   ASSERT_FALSE(a.contacts().empty());
+  if (a.has_end_walls()) { // on to a step with end-wall contacts and their histories in flight
+    const auto touches_a_wall = [](const ContactState3d& c) { return c.other < 0; };
+    for (int k = 0; k < 20000; ++k) {
+      const auto contacts = a.contacts();
+      if (std::any_of(contacts.begin(), contacts.end(), touches_a_wall)) break;
+      a.step();
+    }
+    const auto contacts = a.contacts();
+    ASSERT_TRUE(std::any_of(contacts.begin(), contacts.end(), touches_a_wall));
+  }
   BinaryWriter out;
   a.save(out);
   Engine3d b(*model.setup_3d);
@@ -57,11 +69,20 @@ TEST(SlabCheckpoint, RestoredEngineStepsOnBitForBit) {
   EXPECT_TRUE(same_state(a.balls(), b.balls()));
   EXPECT_EQ(a.ledger().dissipated_total(), b.ledger().dissipated_total());
   EXPECT_EQ(a.ledger().liner_work, b.ledger().liner_work);
+  EXPECT_EQ(a.end_wall_work(), b.end_wall_work());
   // Damaged data is refused, not run.
   std::string bad = out.bytes();
   bad.resize(bad.size() / 2);
   BinaryReader short_in(bad);
   EXPECT_THROW(b.restore(short_in), std::runtime_error);
+}
+
+TEST(SlabCheckpoint, RestoredEngineStepsOnBitForBit) {
+  restored_engine_steps_on_bit_for_bit(small_slab);
+}
+
+TEST(Mill3dCheckpoint, RestoredEngineWithEndWallsStepsOnBitForBit) {
+  restored_engine_steps_on_bit_for_bit(small_mill_3d);
 }
 
 TEST(SlabCheckpoint, ACheckpointOfTheOtherEngineIsRefusedByName) {
@@ -109,13 +130,14 @@ std::string settled_bed(const fs::path& dir) {
 // SIGINT in the middle of the run (during the first revolution, at 0.4 of the uninterrupted
 // run's wall time), then SIGKILL of the resumed run, then --resume to the end: the same
 // power.csv and settled bed as the uninterrupted run, and no checkpoint left.
-TEST(SlabCheckpoint, InterruptedAndKilledRunResumesToTheUninterruptedPowerTable) {
-  const fs::path whole = fresh_test_dir("slab_whole");
-  ASSERT_EQ(run_millsim("run " + small_slab + " -o " + whole.string()).code, 0);
+void interrupted_and_killed_run_resumes_to_the_uninterrupted_power_table(const std::string& scene,
+                                                                          const std::string& name) {
+  const fs::path whole = fresh_test_dir(name + "_whole");
+  ASSERT_EQ(run_millsim("run " + scene + " -o " + whole.string()).code, 0);
   const double wall = json_number(read_text(whole / "summary.json"), "wall_s");
   ASSERT_GT(wall, 0.0);
-  const fs::path dir = fresh_test_dir("slab_interrupted");
-  const std::string run = std::string(MILLSIM_CLI).append(" run ").append(small_slab).append(
+  const fs::path dir = fresh_test_dir(name + "_interrupted");
+  const std::string run = std::string(MILLSIM_CLI).append(" run ").append(scene).append(
       " -o ").append(dir.string());
   const std::string interrupt = std::string("timeout --preserve-status -s INT ")
                                     .append(std::to_string(0.4 * wall))
@@ -133,7 +155,7 @@ TEST(SlabCheckpoint, InterruptedAndKilledRunResumesToTheUninterruptedPowerTable)
                                .append(run)
                                .append(" --resume > /dev/null 2>&1");
   ASSERT_NE(std::system(killed.c_str()), -1);
-  const CliResult resumed = run_millsim("run " + small_slab + " --resume -o " + dir.string());
+  const CliResult resumed = run_millsim("run " + scene + " --resume -o " + dir.string());
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_EQ(read_text(dir / "power.csv"), read_text(whole / "power.csv"));
   EXPECT_FALSE(settled_bed(whole).empty());
@@ -142,6 +164,16 @@ TEST(SlabCheckpoint, InterruptedAndKilledRunResumesToTheUninterruptedPowerTable)
   EXPECT_FALSE(fs::exists(dir / "checkpoint.bin"));
   fs::remove_all(dir);
   fs::remove_all(whole);
+}
+
+TEST(SlabCheckpoint, InterruptedAndKilledRunResumesToTheUninterruptedPowerTable) {
+  interrupted_and_killed_run_resumes_to_the_uninterrupted_power_table(small_slab, "slab");
+}
+
+// The whole mill's power.csv has the end walls' column, ball_end_wall_w, which a resume
+// without their contact histories would leave in the last bits.
+TEST(Mill3dCheckpoint, InterruptedAndKilledRunResumesToTheUninterruptedPowerTable) {
+  interrupted_and_killed_run_resumes_to_the_uninterrupted_power_table(small_mill_3d, "mill_3d");
 }
 
 } // namespace

@@ -1,12 +1,15 @@
 // Engine3d's state for checkpoints. Unlike the 2D engine, the 3D one saves its Verlet list
 // too (the pairs, their histories and the positions it was built at): the list's rebuild
 // wraps z into the period, so rebuilding it on restore would change z's rounding and the
-// resumed run would leave the uninterrupted one in the last bits.
+// resumed run would leave the uninterrupted one in the last bits. A whole mill (end walls)
+// adds its end-wall contacts, their histories and the end walls' work; a slab's checkpoint
+// holds none of it, so its format does not depend on the end walls.
 #include "core3d/engine_3d.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace millsim {
@@ -16,6 +19,11 @@ namespace {
 struct WallKey3d { // what matches a liner contact's history across steps
   uint32_t ball;
   int32_t feature;
+};
+
+struct EndWallKey { // what matches an end-wall contact's history across steps
+  uint32_t ball;
+  int32_t wall;
 };
 
 } // namespace
@@ -40,6 +48,14 @@ void Engine3d::save(BinaryWriter& out) const {
     walls.push_back({w.ball, w.feature});
   out.put_vector(walls);
   out.put_vector(previous_wall_history_);
+  if (has_end_walls()) {
+    std::vector<EndWallKey> ends;
+    for (const EndWallContact& e : previous_ends_)
+      ends.push_back({e.ball, e.wall});
+    out.put_vector(ends);
+    out.put_vector(previous_end_history_);
+    out.put(end_wall_work_);
+  }
 }
 
 void Engine3d::restore(BinaryReader& in) {
@@ -65,6 +81,15 @@ void Engine3d::restore(BinaryReader& in) {
   for (const WallKey3d& key : in.get_vector<WallKey3d>())
     previous_walls_.push_back({key.ball, key.feature, 0, 0.0, 0.0});
   previous_wall_history_ = in.get_vector<double>();
+  previous_ends_.clear();
+  previous_end_history_.clear();
+  end_wall_work_ = 0.0;
+  if (has_end_walls()) {
+    for (const EndWallKey& key : in.get_vector<EndWallKey>())
+      previous_ends_.push_back({key.ball, key.wall, 0.0, 0.0});
+    previous_end_history_ = in.get_vector<double>();
+    end_wall_work_ = in.get<double>();
+  }
   check_restored();
 }
 
@@ -75,9 +100,17 @@ void Engine3d::check_restored() const {
   const size_t ww = wall_batch_.history_width;
   if (neighbour_history_.size() != neighbours_.size() * pw ||
       previous_pair_history_.size() != previous_pairs_.size() * pw ||
-      previous_wall_history_.size() != previous_walls_.size() * ww)
+      previous_wall_history_.size() != previous_walls_.size() * ww ||
+      previous_end_history_.size() != previous_ends_.size() * end_batch_.history_width)
     throw std::runtime_error("the checkpoint's contact histories do not fit this contact law");
   const auto n = static_cast<uint32_t>(balls_.size());
+  for (size_t k = 0; k < previous_ends_.size(); ++k) {
+    const EndWallContact& e = previous_ends_[k];
+    const bool sorted = k == 0 || std::tie(previous_ends_[k - 1].ball, previous_ends_[k - 1].wall) <
+                                      std::tie(e.ball, e.wall);
+    if (e.ball >= n || (e.wall != 0 && e.wall != 1) || !sorted)
+      throw std::runtime_error("the checkpoint holds an end-wall contact that does not exist");
+  }
   for (const auto* list : {&neighbours_, &previous_pairs_})
     for (const BallPair& p : *list)
       if (!(p.i < p.j && p.j < n))
@@ -86,7 +119,8 @@ void Engine3d::check_restored() const {
   for (const WallContact3d& w : previous_walls_)
     if (w.ball >= n || w.feature < 0 || w.feature >= features)
       throw std::runtime_error("the checkpoint holds a liner contact that does not exist");
-  for (const auto* h : {&neighbour_history_, &previous_pair_history_, &previous_wall_history_})
+  for (const auto* h : {&neighbour_history_, &previous_pair_history_, &previous_wall_history_,
+                        &previous_end_history_})
     for (const double v : *h)
       if (!std::isfinite(v)) throw std::runtime_error("the checkpoint holds a non-finite history");
   for (const auto* a : {&fx_, &fy_, &fz_, &tx_, &ty_, &tz_, &x_at_build_, &y_at_build_,
@@ -101,7 +135,7 @@ void Engine3d::check_restored() const {
   for (const auto& by_mode : ledger_.dissipated)
     for (const double w : by_mode)
       if (!std::isfinite(w)) throw std::runtime_error("the checkpoint holds a non-finite energy");
-  if (!std::isfinite(ledger_.liner_work))
+  if (!std::isfinite(ledger_.liner_work) || !std::isfinite(end_wall_work_))
     throw std::runtime_error("the checkpoint holds a non-finite energy");
   if (std::string why = instability(); !why.empty())
     throw std::runtime_error("the checkpoint's state is not a valid one: " + why);

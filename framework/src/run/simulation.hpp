@@ -61,8 +61,8 @@ SimulationResult simulate(const SceneSpec& scene, const MillModel& model,
                           const std::optional<std::string>& resume_from = std::nullopt);
 
 // simulate() for a slab_3d or mill_3d model: the same protocol and figures, and the settled
-// bed's packing measured when settling ends (a slab's checkpoint carries it; a mill_3d run
-// writes no checkpoints and cannot resume yet: its end walls' histories are not in them). Its
+// bed's packing measured when settling ends (a checkpoint carries it, and a whole mill's its
+// end-wall contacts). Its
 // observer is hooks.observer_3d, its timed look hooks.timed_3d; hooks.timed, hooks.observer
 // and hooks.finished are not called.
 SimulationResult simulate_slab(const SceneSpec& scene, const MillModel& model,

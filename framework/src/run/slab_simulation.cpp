@@ -32,11 +32,6 @@ TimedHookOf<Engine3d> both(TimedHookOf<Engine3d> a, TimedHookOf<Engine3d> b) {
 SimulationResult simulate_slab(const SceneSpec& scene, const MillModel& model,
                                const SimulationHooks& hooks,
                                const std::optional<std::string>& resume_from) {
-  // A mill_3d checkpoint would lack the end walls' contact histories (not saved yet).
-  const bool checkpoints = model.kind == ModelKind::slab_3d;
-  if (resume_from && !checkpoints)
-    throw CheckpointError(std::string("a ").append(model_kind_name(model.kind))
-                              .append(" run cannot resume yet: run it again from the start"));
   const auto start = std::chrono::steady_clock::now();
   const std::string identity = scene_identity(scene);
   Engine3d engine(*model.setup_3d);
@@ -55,7 +50,7 @@ SimulationResult simulate_slab(const SceneSpec& scene, const MillModel& model,
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   auto save = [&](const RunState& s) {
-    if (checkpoints && hooks.checkpoint)
+    if (hooks.checkpoint)
       hooks.checkpoint(encode_checkpoint(engine, s, bed, identity, wall()));
   };
   RunControlOf<Engine3d> control;
