@@ -23,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 const std::string small_slab = MILLSIM_SOURCE_DIR "/tests/scenes/small_slab.toml";
 const std::string small_mill = MILLSIM_SOURCE_DIR "/tests/scenes/small_mill.toml";
+const std::string small_mill_3d = MILLSIM_SOURCE_DIR "/tests/scenes/small_mill_3d.toml";
 
 // The colour of the pixel at (px, py) of a PNG, each channel in [0, 1].
 render::Rgb pixel(const fs::path& png, int px, int py) {
@@ -73,6 +74,27 @@ TEST(SlabPictures, AxialColouringFollowsZAndTheNearestIsOnTop) {
   fs::remove_all(dir);
 }
 
+// The whole mill's axial scale runs from one end wall (z = 0) to the other (z = length).
+TEST(SlabPictures, AWholeMillsAxialScaleIsItsLength) {
+  const SceneSpec scene = load_scene(small_mill_3d, {});
+  const MillModel model = build_mill(scene);
+  render::MillView view = render::scene_view(scene, model, render::ColourBy::axial);
+  ASSERT_EQ(view.axial_max, 0.07);
+  Engine3d engine(*model.setup_3d);
+  Balls3d& b = engine.balls();
+  for (Eigen::Index i = 0; i < b.size(); ++i) // every sphere at the centre, z spread
+    b.x[i] = 0.0, b.y[i] = 0.0, b.z[i] = 0.05 * static_cast<double>(i) / static_cast<double>(b.size());
+  b.z[3] = 0.063; // the nearest, 0.9 of the length
+  const fs::path dir = fresh_test_dir("mill_3d_picture");
+  render::SnapshotWriter writer(dir, {{0.0}, 0.0, render::ColourBy::axial}, view, "test");
+  writer.write(engine);
+  ASSERT_EQ(writer.frames(), 1);
+  const int pixels = 800;
+  expect_colour(pixel(dir / "snapshots" / "frame_0000.png", pixels / 2, pixels / 2),
+                render::speed_colour(0.9), "nearest on top, on the length's scale");
+  fs::remove_all(dir);
+}
+
 TEST(SlabPictures, TheColouringKeyIsValidated) {
   const fs::path dir = fresh_test_dir("colour_key");
   const CliResult bogus =
@@ -82,7 +104,7 @@ TEST(SlabPictures, TheColouringKeyIsValidated) {
   const CliResult flat =
       run_millsim("run " + small_mill + " --snapshot 0.1 --colour-by axial -o " + dir.string());
   EXPECT_EQ(flat.code, 2) << flat.output;
-  EXPECT_NE(flat.output.find("only the 3D slab"), std::string::npos) << flat.output;
+  EXPECT_NE(flat.output.find("only the 3D models"), std::string::npos) << flat.output;
   EXPECT_FALSE(fs::exists(dir / "power.csv"));
   fs::remove_all(dir);
 }

@@ -80,16 +80,10 @@ int run_command(const RunOptions& options) {
   warn_if_coarse_time_step(scene, model);
   warn_if_long_run(model.particle_steps);
   check_frame_count(options, scene);
-  if (model.kind == ModelKind::mill_3d &&
-      (!options.snapshot_times.empty() || options.snapshot_every > 0.0)) {
-    fmt::print(stderr, "millsim: pictures (--snapshot-at, --snapshot-every) are not drawn for "
-                       "model.kind = \"mill_3d\" yet\n");
-    return exit_bad_input;
-  }
-  if (options.colour_by == "axial" && model.kind != ModelKind::slab_3d) {
+  if (options.colour_by == "axial" && model.kind == ModelKind::slice_2d) {
     fmt::print(stderr, "millsim: --colour-by axial colours the balls by their position along "
-                       "the mill axis, which only the 3D slab (model.kind = \"slab_3d\") has; "
-                       "use speed or size\n");
+                       "the mill axis, which only the 3D models (model.kind = \"slab_3d\" or "
+                       "\"mill_3d\") have; use speed or size\n");
     return exit_bad_input;
   }
 
