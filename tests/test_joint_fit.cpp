@@ -81,11 +81,12 @@ TEST(JointFit, OneMeasurementLeavesTheDirectionAlongItsContourUnidentified) {
 namespace millsim {
 namespace {
 
-// End to end on two small mills whose "measurements" millsim itself made at friction 0.45.
-TEST(CalibrateMillsCli, SyntheticMeasurementsGiveAPosteriorThatHoldsTheHiddenValue) {
-  const auto dir = test::fresh_test_dir("calibrate_mills");
+// Two small mills (`mill` and the same at 0.300 m) written into dir as a.toml and b.toml,
+// and dir/mills.toml with their "measurements": millsim's own summary.json figure `figure`
+// at friction 0.45, 2 % uncertainty, on `basis`.
+void write_synthetic_mills(const std::filesystem::path& dir, const std::string& mill,
+                           const std::string& figure, const std::string& basis) {
   std::filesystem::create_directories(dir);
-  const std::string mill = test::read_text(MILLSIM_SOURCE_DIR "/tests/scenes/small_mill.toml");
   std::ofstream(dir / "a.toml") << mill;
   std::string bigger = mill;
   bigger.replace(bigger.find("diameter = 0.254"), 16, "diameter = 0.300");
@@ -97,12 +98,24 @@ TEST(CalibrateMillsCli, SyntheticMeasurementsGiveAPosteriorThatHoldsTheHiddenVal
                                      " --set contact.friction=0.45 --set run.seed=99 --output " +
                                      out.string());
     ASSERT_EQ(r.code, 0) << r.output;
-    const double kw = test::json_number(test::read_text(out / "summary.json"), "power_kw");
+    const std::string summary = test::read_text(out / "summary.json");
+    const double kw = test::json_number(summary, figure);
+    if (basis == "gross") {
+      ASSERT_GT(kw, test::json_number(summary, "power_kw") / 0.9);
+    }
     table += fmt::format("[[mill]]\nscene = \"{}.toml\"\nmeasured_kw = {}\nuncertainty_kw = {}\n"
-                         "basis = \"net\"\n",
-                         name, kw, 0.02 * kw);
+                         "basis = \"{}\"\n",
+                         name, kw, 0.02 * kw, basis);
   }
   std::ofstream(dir / "mills.toml") << table;
+}
+
+// End to end on two small mills whose "measurements" millsim itself made at friction 0.45.
+TEST(CalibrateMillsCli, SyntheticMeasurementsGiveAPosteriorThatHoldsTheHiddenValue) {
+  const auto dir = test::fresh_test_dir("calibrate_mills");
+  const std::string mill = test::read_text(MILLSIM_SOURCE_DIR "/tests/scenes/small_mill.toml");
+  write_synthetic_mills(dir, mill, "power_kw", "net");
+  ASSERT_FALSE(testing::Test::HasFatalFailure());
   const auto r = test::run_millsim("calibrate mills " + (dir / "mills.toml").string() +
                                    " --parameter contact.friction=0.2,0.8 --samples 12 --jobs 2"
                                    " --output " + (dir / "fit").string());
@@ -133,28 +146,10 @@ TEST(CalibrateMillsCli, SyntheticMeasurementsGiveAPosteriorThatHoldsTheHiddenVal
 // friction alone and would miss.
 TEST(CalibrateMillsCli, GrossMeasurementsAreFittedOnTheGrossBasis) {
   const auto dir = test::fresh_test_dir("calibrate_mills_gross_fit");
-  std::filesystem::create_directories(dir);
   const std::string mill = test::read_text(MILLSIM_SOURCE_DIR "/tests/scenes/small_mill.toml") +
                            "\n[power]\nno_load = \"morrell\"\ndrive_efficiency = 0.9\n";
-  std::ofstream(dir / "a.toml") << mill;
-  std::string bigger = mill;
-  bigger.replace(bigger.find("diameter = 0.254"), 16, "diameter = 0.300");
-  std::ofstream(dir / "b.toml") << bigger;
-  std::string table;
-  for (const char* name : {"a", "b"}) {
-    const auto out = dir / (std::string("truth_") + name);
-    const auto r = test::run_millsim("run " + (dir / (std::string(name) + ".toml")).string() +
-                                     " --set contact.friction=0.45 --set run.seed=99 --output " +
-                                     out.string());
-    ASSERT_EQ(r.code, 0) << r.output;
-    const std::string summary = test::read_text(out / "summary.json");
-    const double gross = test::json_number(summary, "gross_kw");
-    ASSERT_GT(gross, test::json_number(summary, "power_kw") / 0.9);
-    table += fmt::format("[[mill]]\nscene = \"{}.toml\"\nmeasured_kw = {}\nuncertainty_kw = {}\n"
-                         "basis = \"gross\"\n",
-                         name, gross, 0.02 * gross);
-  }
-  std::ofstream(dir / "mills.toml") << table;
+  write_synthetic_mills(dir, mill, "gross_kw", "gross");
+  ASSERT_FALSE(testing::Test::HasFatalFailure());
   const auto r = test::run_millsim("calibrate mills " + (dir / "mills.toml").string() +
                                    " --parameter contact.friction=0.2,0.8 --samples 12 --jobs 2"
                                    " --output " + (dir / "fit").string());
