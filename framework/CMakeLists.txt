@@ -175,6 +175,7 @@ millsim_room(uncertainty
           src/uncertainty/prediction.cpp src/uncertainty/measured_power.cpp
           src/uncertainty/validation_report.cpp src/uncertainty/joint_fit.cpp
           src/uncertainty/joint_fit_report.cpp src/uncertainty/measured_mills.cpp
+          src/uncertainty/closure_fit.cpp
   ROOMS study draw
   PUBLIC tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt Boost::headers Eigen3::Eigen)
@@ -194,6 +195,7 @@ add_executable(millsim
   src/cli/predict_command.cpp
   src/cli/validate_command.cpp
   src/cli/calibrate_mills_command.cpp
+  src/cli/calibrate_closure_command.cpp
   src/cli/formulas_command.cpp
   src/cli/time_step_warning.cpp
   src/cli/calibrate_power_command.cpp

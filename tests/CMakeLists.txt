@@ -51,6 +51,7 @@ add_executable(millsim_tests
   test_study_plots.cpp
   test_uncertainty.cpp
   test_joint_fit.cpp
+  test_closure_fit.cpp
   test_reliability.cpp
   test_scene_property.cpp
   test_engine_3d.cpp

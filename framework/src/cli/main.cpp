@@ -1,4 +1,5 @@
 // millsim: power draw of tumbling ball mills by 2D DEM (Datta, Mishra & Rajamani 1999).
+#include "cli/calibrate_closure_command.hpp"
 #include "cli/calibrate_contact_command.hpp"
 #include "cli/calibrate_mills_command.hpp"
 #include "cli/calibrate_power_command.hpp"
@@ -75,13 +76,14 @@ struct Commands {
   CalibrateContactOptions calibrate_contact;
   CalibratePowerOptions calibrate_power;
   CalibrateMillsOptions calibrate_mills;
+  CalibrateClosureOptions calibrate_closure;
   ConvergenceOptions convergence;
   PluginTestOptions plugin_test;
   PredictOptions predict;
   ValidateOptions validate;
   CLI::App *run_cmd, *check_cmd, *sweep_cmd, *formulas_cmd, *plugins_cmd, *render_cmd,
-      *calibrate_contact_cmd, *calibrate_power_cmd, *calibrate_mills_cmd, *convergence_cmd,
-      *plugin_test_cmd, *predict_cmd, *validate_cmd;
+      *calibrate_contact_cmd, *calibrate_power_cmd, *calibrate_mills_cmd, *calibrate_closure_cmd,
+      *convergence_cmd, *plugin_test_cmd, *predict_cmd, *validate_cmd;
 
   explicit Commands(CLI::App& app) {
     run_cmd = add_run_command(app, run);
@@ -103,6 +105,7 @@ struct Commands {
     calibrate_contact_cmd = add_calibrate_contact(*calibrate, calibrate_contact);
     calibrate_power_cmd = add_calibrate_power_command(*calibrate, calibrate_power);
     calibrate_mills_cmd = add_calibrate_mills_command(*calibrate, calibrate_mills);
+    calibrate_closure_cmd = add_calibrate_closure_command(*calibrate, calibrate_closure);
     convergence_cmd = add_convergence_command(app, convergence);
     plugin_test_cmd = add_plugin_command(app, plugin_test);
     predict_cmd = add_predict_command(app, predict);
@@ -120,6 +123,7 @@ struct Commands {
     if (*validate_cmd) return validate_command(validate);
     if (*calibrate_power_cmd) return calibrate_power_command(calibrate_power);
     if (*calibrate_mills_cmd) return calibrate_mills_command(calibrate_mills);
+    if (*calibrate_closure_cmd) return calibrate_closure_command(calibrate_closure);
     if (*convergence_cmd) return convergence_command(convergence);
     if (*formulas_cmd) return formulas_command(formulas.scene, formulas.overrides);
     if (*calibrate_contact_cmd) return calibrate_contact_command(calibrate_contact);

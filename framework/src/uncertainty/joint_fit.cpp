@@ -56,6 +56,7 @@ struct PosteriorMoments {
 // from its values at the centres of per_axis^k cells.
 PosteriorMoments posterior_on_grid(const std::vector<Surface>& surfaces,
                                    const std::vector<MillEvidence>& mills,
+                                   const std::vector<bool>& fitted,
                                    const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                                    int per_axis) {
   const auto k = lo.size();
@@ -74,6 +75,7 @@ PosteriorMoments posterior_on_grid(const std::vector<Surface>& surfaces,
     const Eigen::VectorXd t = quadratic_terms(grid[c]);
     double sum = 0.0;
     for (size_t m = 0; m < mills.size(); ++m) {
+      if (!fitted[m]) continue;
       const double variance = mills[m].measured_sd * mills[m].measured_sd +
                               surfaces[m].residual_sd * surfaces[m].residual_sd;
       const double r = t.dot(surfaces[m].coefficients) - mills[m].measured;
@@ -105,12 +107,16 @@ PosteriorMoments posterior_on_grid(const std::vector<Surface>& surfaces,
 
 JointFit fit_jointly(const std::vector<FitParameter>& parameters,
                      const std::vector<std::vector<double>>& design,
-                     const std::vector<MillEvidence>& mills) {
+                     const std::vector<MillEvidence>& mills, const std::vector<bool>& fitted_mills) {
   const auto k = static_cast<Eigen::Index>(parameters.size());
   if (k < 1 || k > 3) throw std::invalid_argument("a joint fit takes one to three parameters");
   const auto terms = 1 + k + k * (k + 1) / 2;
   if (static_cast<Eigen::Index>(design.size()) < terms + 2)
     throw std::invalid_argument("too few design points for a quadratic surface");
+  const std::vector<bool> fitted =
+      fitted_mills.empty() ? std::vector<bool>(mills.size(), true) : fitted_mills;
+  if (fitted.size() != mills.size() || std::find(fitted.begin(), fitted.end(), true) == fitted.end())
+    throw std::invalid_argument("a joint fit needs a flag per mill and one fitted mill at least");
   std::vector<Eigen::VectorXd> points;
   for (const auto& p : design) {
     Eigen::VectorXd z(k);
@@ -127,7 +133,7 @@ JointFit fit_jointly(const std::vector<FitParameter>& parameters,
   Eigen::VectorXd lo = Eigen::VectorXd::Zero(k), hi = Eigen::VectorXd::Ones(k);
   PosteriorMoments moments;
   for (int zoom = 0; zoom < 6; ++zoom) {
-    moments = posterior_on_grid(surfaces, mills, lo, hi, static_cast<int>(per_axis));
+    moments = posterior_on_grid(surfaces, mills, fitted, lo, hi, static_cast<int>(per_axis));
     bool resolved = true;
     for (Eigen::Index i = 0; i < k; ++i) {
       const double cell = (hi(i) - lo(i)) / per_axis;
@@ -156,6 +162,8 @@ JointFit fit_jointly(const std::vector<FitParameter>& parameters,
   for (size_t m = 0; m < mills.size(); ++m) {
     fit.residual.push_back(t.dot(surfaces[m].coefficients) - mills[m].measured);
     fit.surface_sd.push_back(surfaces[m].residual_sd);
+    const Eigen::VectorXd& c = surfaces[m].coefficients;
+    fit.surface.emplace_back(c.data(), c.data() + c.size());
   }
   // A uniform prior on [0, 1] has variance 1/12 along every unit direction.
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> principal(cov);
@@ -167,6 +175,16 @@ JointFit fit_jointly(const std::vector<FitParameter>& parameters,
     }
   }
   return fit;
+}
+
+double surface_kw(const std::vector<FitParameter>& parameters,
+                  const std::vector<double>& coefficients, const std::vector<double>& at) {
+  const auto k = static_cast<Eigen::Index>(parameters.size());
+  Eigen::VectorXd z(k);
+  for (Eigen::Index i = 0; i < k; ++i)
+    z(i) = (at[i] - parameters[i].lo) / (parameters[i].hi - parameters[i].lo);
+  const Eigen::VectorXd t = quadratic_terms(z);
+  return t.dot(Eigen::Map<const Eigen::VectorXd>(coefficients.data(), t.size()));
 }
 
 } // namespace millsim

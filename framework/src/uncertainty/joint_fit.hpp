@@ -38,6 +38,7 @@ struct JointFit {
   std::vector<std::vector<double>> correlation;
   std::vector<double> residual;                // per mill: surface at the mean - measured [kW]
   std::vector<double> surface_sd;              // per mill: residual sd of its surface [kW]
+  std::vector<std::vector<double>> surface;    // per mill: its quadratic's coefficients (surface_kw)
   std::vector<UnidentifiedDirection> unidentified;
 };
 
@@ -45,8 +46,14 @@ inline constexpr double identified_spread = 0.5; // posterior / prior sd above t
 
 // design[j][i]: parameter i of design point j (in its unit). Needs at least as many points
 // as a quadratic in the parameters has terms plus two, and at most three parameters.
+// fitted[m] false leaves mill m out of the posterior while its residual at the fit is still
+// reported (a check of how a value fitted on the others carries to it); empty: all fitted.
 JointFit fit_jointly(const std::vector<FitParameter>& parameters,
                      const std::vector<std::vector<double>>& design,
-                     const std::vector<MillEvidence>& mills);
+                     const std::vector<MillEvidence>& mills, const std::vector<bool>& fitted = {});
+
+// A mill's response surface (JointFit::surface) at the parameter values `at` (in their units).
+double surface_kw(const std::vector<FitParameter>& parameters,
+                  const std::vector<double>& coefficients, const std::vector<double>& at);
 
 } // namespace millsim

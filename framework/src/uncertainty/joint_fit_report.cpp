@@ -28,7 +28,7 @@ void insert_dotted(toml::table& root, const std::string& key, double value) {
 
 void write_joint_fit(const std::filesystem::path& dir, const std::vector<FitParameter>& parameters,
                      const std::vector<MeasuredMill>& mills, const JointFit& fit, int samples) {
-  toml::table params, calibrated, mill_table;
+  toml::table params, mill_table;
   toml::array correlation, unidentified;
   std::string uncertain = "# The posterior of millsim calibrate mills as independent normals cut to "
                           "the fit's bounds (the correlation is in calibration.json)\n[uncertain]\n";
@@ -36,7 +36,6 @@ void write_joint_fit(const std::filesystem::path& dir, const std::vector<FitPara
     params.insert(parameters[i].key,
                   toml::table{{"mean", fit.mean[i]}, {"sd", fit.sd[i]}, {"map", fit.map[i]},
                               {"bounds", toml::array{parameters[i].lo, parameters[i].hi}}});
-    insert_dotted(calibrated, parameters[i].key, fit.mean[i]);
     correlation.push_back(toml::array{});
     for (const double c : fit.correlation[i]) correlation.back().as_array()->push_back(c);
     // The prior was uniform on the bounds, so the posterior has no mass outside them.
@@ -65,12 +64,21 @@ void write_joint_fit(const std::filesystem::path& dir, const std::vector<FitPara
                          {"method", "quadratic response surface per mill, posterior on a zoomed "
                                     "grid with a uniform prior on the bounds"}};
   write_file_atomically(dir / "calibration.json", summary_json(json));
-  std::ostringstream toml_text;
-  toml_text << "# Posterior means of millsim calibrate mills (sd and correlation in "
-               "calibration.json)\n"
-            << calibrated << "\n";
-  write_file_atomically(dir / "calibrated.toml", toml_text.str());
+  write_file_atomically(dir / "calibrated.toml",
+                        calibrated_toml_text(parameters, fit,
+                                             "# Posterior means of millsim calibrate mills (sd and "
+                                             "correlation in calibration.json)\n"));
   write_file_atomically(dir / "uncertain.toml", uncertain);
+}
+
+std::string calibrated_toml_text(const std::vector<FitParameter>& parameters, const JointFit& fit,
+                                 const std::string& header) {
+  toml::table calibrated;
+  for (size_t i = 0; i < parameters.size(); ++i)
+    insert_dotted(calibrated, parameters[i].key, fit.mean[i]);
+  std::ostringstream text;
+  text << header << calibrated << "\n";
+  return text.str();
 }
 
 std::string joint_fit_text(const std::vector<FitParameter>& parameters,

@@ -19,4 +19,8 @@ void write_joint_fit(const std::filesystem::path& dir, const std::vector<FitPara
 std::string joint_fit_text(const std::vector<FitParameter>& parameters,
                            const std::vector<MeasuredMill>& mills, const JointFit& fit);
 
+// The posterior means as a TOML fragment of scene keys, after the comment line(s) `header`.
+std::string calibrated_toml_text(const std::vector<FitParameter>& parameters, const JointFit& fit,
+                                 const std::string& header);
+
 } // namespace millsim
