@@ -128,7 +128,7 @@ millsim_room(draw
 millsim_room(observe
   SOURCES src/observe/impact_spectra.cpp src/observe/liner_period.cpp src/observe/wear_map.cpp
           src/observe/charge_profile.cpp src/observe/morrell_angles.cpp
-          src/observe/vtk_series.cpp src/observe/observe_files.cpp
+          src/observe/vtk_series.cpp src/observe/observe_files.cpp src/observe/end_wall_wear.cpp
   ROOMS io core3d core
   PRIVATE fmt::fmt)
 

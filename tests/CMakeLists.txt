@@ -40,6 +40,7 @@ add_executable(millsim_tests
   test_example_studies.cpp
   test_sweep.cpp
   test_observers.cpp
+  test_observers_3d.cpp
   test_power_fit.cpp
   test_calibrate_power.cpp
   test_convergence.cpp

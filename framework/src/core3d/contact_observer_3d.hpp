@@ -21,10 +21,18 @@ struct WallContact3d {
   double cx, cy;   // contact point (middle of the overlap) in the lab's (x, y) [m]
 };
 
+// One ball-end wall contact of a whole mill's step (model mill_3d).
+struct EndWallContact3d {
+  uint32_t ball;
+  int32_t wall;  // 0: the wall at z = 0, 1: the wall at z = length
+  double cx, cy; // contact point (middle of the overlap) in the lab's (x, y) [m]
+};
+
 // The contacts of the step that just ended. Entry c of `pairs` goes with entry c of every
 // array of `pair_batch` (inputs at the half-step velocities, the law's forces and the work
 // it dissipated over the step; not `history`), and the same for `walls` and `wall_batch`.
-// `pairs` is sorted by (i, j); `walls` by ball. Normals and tangential vectors are three
+// `pairs` is sorted by (i, j); `walls` by ball; `end_walls` (with `end_wall_batch`; none in a
+// slab) by ball, then wall. Normals and tangential vectors are three
 // doubles a contact, in the lab frame.
 struct StepContacts3d {
   uint64_t step;     // steps done, this one included
@@ -33,11 +41,14 @@ struct StepContacts3d {
   double mill_angle; // [rad], the mill frame is the lab frame turned by this about +z
   double mill_omega; // [rad/s]
   double period;     // the slab's thickness along z [m]
+  double length;     // the mill's length between its end walls [m]; 0 for a slab
   const Balls3d& balls;
   std::span<const BallPair> pairs;
   const ContactBatch3dBuffer& pair_batch;
   std::span<const WallContact3d> walls;
   const ContactBatch3dBuffer& wall_batch;
+  std::span<const EndWallContact3d> end_walls;
+  const ContactBatch3dBuffer& end_wall_batch;
 };
 
 class ContactObserver3d {

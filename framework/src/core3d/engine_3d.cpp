@@ -114,8 +114,9 @@ void Engine3d::step() {
 }
 
 void Engine3d::notify_observer() const {
-  observer_->observe({steps_, time_, dt_, mill_angle_, mill_omega_, period_, balls_,
-                      previous_pairs_, pair_batch_, previous_walls_, wall_batch_});
+  observer_->observe({steps_, time_, dt_, mill_angle_, mill_omega_, period_, length_, balls_,
+                      previous_pairs_, pair_batch_, previous_walls_, wall_batch_, previous_ends_,
+                      end_batch_});
 }
 
 void Engine3d::compute_forces(double elapsed) {

@@ -204,11 +204,7 @@ private:
   // A ball's contact with an end wall (0 at z = 0, 1 at z = length), sorted by ball, then
   // wall; its tangential history passes to the same ball's contact with the same wall at the
   // next step (the walls are flat: nothing to slide over to), and is forgotten when it ends.
-  struct EndWallContact {
-    uint32_t ball;
-    int32_t wall;
-    double cx, cy; // contact point (middle of the overlap) in the lab's (x, y) [m]
-  };
+  using EndWallContact = EndWallContact3d; // observers see them as they are
   std::vector<EndWallContact> ends_, previous_ends_;
   ContactBatch3dBuffer end_batch_;
   std::vector<double> previous_end_history_;

@@ -17,8 +17,8 @@ namespace millsim::observe {
 
 namespace {
 
-constexpr std::array<std::array<double, 3>, pair_class_count> class_colour = {
-    {{0.10, 0.30, 0.75}, {0.15, 0.60, 0.20}, {0.85, 0.35, 0.05}}};
+constexpr std::array<std::array<double, 3>, pair_class_count_3d> class_colour = {
+    {{0.10, 0.30, 0.75}, {0.15, 0.60, 0.20}, {0.85, 0.35, 0.05}, {0.55, 0.20, 0.65}}};
 
 using render::Canvas;
 using render::label;
@@ -34,7 +34,8 @@ double enter_mill_frame(cairo_t* cr, int pixels, double shell_radius) {
 }
 
 void spectrum_pngs(const SpectraResult& r, double scale, const LogBins& bins,
-                   const std::array<Spectrum, pair_class_count>& spectra, const std::string& what,
+                   const std::array<Spectrum, pair_class_count_3d>& spectra,
+                   const std::string& what,
                    const std::filesystem::path& file) {
   // x: log10 of the bin's geometric centre; the open-ended bins are left out of the density
   // (they have no width) but counted in the cumulative curve.
@@ -48,7 +49,7 @@ void spectrum_pngs(const SpectraResult& r, double scale, const LogBins& bins,
                       "fraction of the class total [1]",
                       {},
                       {}};
-  for (int c = 0; c < pair_class_count; ++c) {
+  for (int c = 0; c < r.classes; ++c) {
     PlotSeries d{pair_class_names[c], {}, {}, {}, false, false, class_colour[c]};
     PlotSeries ce{
         fmt::format("{} power", pair_class_names[c]), {}, {}, {}, false, false, class_colour[c]};
@@ -189,6 +190,33 @@ void write_wear_profile_png(const WearResult& r, double scale, double mill_lengt
     }
   }
   plot.series = {std::move(normal), std::move(shear)};
+  write_plot_png(file, plot);
+}
+
+void write_end_wall_wear_png(const EndWallWearResult& r, const std::filesystem::path& file) {
+  LinePlot plot{"end wall wear against radius (whole mill)",
+                "radius [m]",
+                "power per end wall area [W/m^2]",
+                {},
+                {}};
+  for (int wall = 0; wall < 2; ++wall) {
+    PlotSeries normal{fmt::format("wall {} normal", wall), {}, {}, {}, false, wall == 1,
+                      {0.10, 0.30, 0.75}};
+    PlotSeries shear{fmt::format("wall {} shear (sliding)", wall), {}, {}, {}, false, wall == 1,
+                     {0.85, 0.35, 0.05}};
+    for (const EndWallBin& b : r.bins) {
+      if (b.wall != wall) continue;
+      const double k = 1.0 / (r.window_s * b.area());
+      for (const double x : {b.r0, b.r1}) { // steps: each ring's value across its width
+        normal.x.push_back(x);
+        normal.y.push_back(b.normal * k);
+        shear.x.push_back(x);
+        shear.y.push_back(b.shear * k);
+      }
+    }
+    plot.series.push_back(std::move(normal));
+    plot.series.push_back(std::move(shear));
+  }
   write_plot_png(file, plot);
 }
 

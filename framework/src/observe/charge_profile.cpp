@@ -87,13 +87,17 @@ ChargeProfile::ChargeProfile(double half_extent, double cell, double every, uint
     : counts_(half_extent, cell), every_(every), start_step_(start_step) {
 }
 
-void ChargeProfile::observe(const StepContacts& step) {
-  if (step.step <= start_step_) return;
-  if (next_ < 0.0) next_ = step.time;
-  if (step.time + 0.5 * step.dt < next_) return; // half a step: rounding of the sums
+bool ChargeProfile::sample_due(uint64_t step, double time, double dt) {
+  if (step <= start_step_) return false;
+  if (next_ < 0.0) next_ = time;
+  if (time + 0.5 * dt < next_) return false; // half a step: rounding of the sums
   next_ += every_;
   ++samples_;
-  const Balls& b = step.balls;
+  return true;
+}
+
+template <class BallArrays, class Weight>
+void ChargeProfile::add(const BallArrays& b, Weight weight) {
   const int n = counts_.n;
   const double h = counts_.half_extent, cell = counts_.cell;
   for (Eigen::Index k = 0; k < b.size(); ++k) {
@@ -107,10 +111,23 @@ void ChargeProfile::observe(const StepContacts& step) {
       const int i0 = std::max(0, static_cast<int>(std::ceil((x - half + h) / cell - 0.5)));
       const int i1 = std::min(n - 1, static_cast<int>(std::floor((x + half + h) / cell - 0.5)));
       double* row = counts_.value.data() + static_cast<size_t>(j) * static_cast<size_t>(n);
-      for (int i = i0; i <= i1; ++i)
-        row[i] += 1.0;
+      for (int i = i0; i <= i1; ++i) {
+        const double dx = counts_.centre(i) - x;
+        row[i] += weight(half * half - dx * dx);
+      }
     }
   }
+}
+
+void ChargeProfile::observe(const StepContacts& step) {
+  if (sample_due(step.step, step.time, step.dt))
+    add(step.balls, [](double) { return 1.0; });
+}
+
+void ChargeProfile::observe(const StepContacts3d& step) {
+  if (!sample_due(step.step, step.time, step.dt)) return;
+  const double axial = step.length > 0.0 ? step.length : step.period;
+  add(step.balls, [axial](double chord_sq) { return std::sqrt(std::max(0.0, chord_sq)) * 2.0 / axial; });
 }
 
 OccupancyGrid ChargeProfile::occupancy() const {

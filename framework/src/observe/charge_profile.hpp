@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/contact_observer.hpp"
+#include "core3d/contact_observer_3d.hpp"
 
 #include <vector>
 
@@ -43,14 +44,24 @@ ChargeShape charge_shape(const OccupancyGrid& grid, double probe_radius);
 
 // Samples the balls every `every` seconds after `start_step`: a cell counts as occupied in a
 // sample when its centre lies in a disc, so the average is the local solid area fraction.
-class ChargeProfile : public ContactObserver {
+// In 3D the spheres are projected along the axis: a cell whose centre lies in a sphere's
+// projected disc gets the chord through the sphere there over the axial length (the slab's
+// thickness, or the mill's length between its end walls), so that the cell's value is the
+// spheres' volume in it over its volume (cell area x axial length), by the midpoint rule:
+// the local solid volume fraction, the bed's porosity included.
+class ChargeProfile : public ContactObserver, public ContactObserver3d {
 public:
   ChargeProfile(double half_extent, double cell, double every, uint64_t start_step);
   void observe(const StepContacts& step) override;
+  void observe(const StepContacts3d& step) override;
   OccupancyGrid occupancy() const; // averaged over the samples so far
   long samples() const { return samples_; }
 
 private:
+  bool sample_due(uint64_t step, double time, double dt);
+  // Adds weight(r^2 - d^2) to each cell whose centre lies at d < r from a ball's (x, y).
+  template <class BallArrays, class Weight> void add(const BallArrays& b, Weight weight);
+
   OccupancyGrid counts_;
   double every_;
   uint64_t start_step_;

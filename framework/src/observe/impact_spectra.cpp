@@ -16,13 +16,14 @@ Spectrum empty_spectrum(std::size_t n) {
 
 } // namespace
 
-ImpactSpectra::ImpactSpectra(uint64_t start_step, int bins_per_decade)
+ImpactSpectra::ImpactSpectra(uint64_t start_step, int bins_per_decade, int classes)
     : start_step_(start_step), closed_{0.0,
                                        LogBins(energy_lo, energy_hi, bins_per_decade),
                                        LogBins(velocity_lo, velocity_hi, bins_per_decade),
                                        {},
-                                       {}} {
-  for (int c = 0; c < pair_class_count; ++c) {
+                                       {},
+                                       classes} {
+  for (int c = 0; c < pair_class_count_3d; ++c) {
     closed_.by_energy[c] = empty_spectrum(closed_.energy_bins.size());
     closed_.by_velocity[c] = empty_spectrum(closed_.velocity_bins.size());
   }
@@ -42,10 +43,11 @@ void ImpactSpectra::close(const Open& c, SpectraResult& into) const {
 
 // Merges this step's sorted contact keys with the open collisions (sorted by key): a key
 // in both goes on, a new key is born, an open key that is gone has ended.
+template <size_t Components>
 void ImpactSpectra::track(std::vector<Open>& open,
                           const std::vector<std::pair<uint64_t, uint32_t>>& keys,
-                          const ContactBatchBuffer& batch, const std::vector<int>& classes,
-                          bool in_window) {
+                          const ContactBatchArrays<Components>& batch,
+                          const std::vector<int>& classes, bool in_window) {
   next_.clear();
   size_t o = 0;
   for (size_t k = 0; k < keys.size(); ++k) {
@@ -67,33 +69,60 @@ void ImpactSpectra::track(std::vector<Open>& open,
   open.swap(next_);
 }
 
-void ImpactSpectra::observe(const StepContacts& step) {
-  const bool in_window = step.step > start_step_;
-  if (in_window) {
-    if (first_step_ == 0) first_step_ = step.step;
-    last_step_ = step.step;
-    dt_ = step.dt;
-  }
-  keys_.clear();
-  classes_.assign(step.pairs.size(), ball_ball);
-  for (uint32_t c = 0; c < step.pairs.size(); ++c) // already sorted by (i, j)
-    keys_.emplace_back(uint64_t{step.pairs[c].i} << 32 | step.pairs[c].j, c);
-  track(open_pairs_, keys_, step.pair_batch, classes_, in_window);
+bool ImpactSpectra::count_step(uint64_t step, double dt) {
+  if (step <= start_step_) return false;
+  if (first_step_ == 0) first_step_ = step;
+  last_step_ = step;
+  dt_ = dt;
+  return true;
+}
 
+template <class Pair, size_t Components>
+void ImpactSpectra::track_pairs(std::span<const Pair> pairs,
+                                const ContactBatchArrays<Components>& batch, bool in_window) {
   keys_.clear();
-  for (uint32_t c = 0; c < step.walls.size(); ++c)
-    keys_.emplace_back(
-        uint64_t{step.walls[c].ball} << 32 | static_cast<uint32_t>(step.walls[c].feature), c);
+  classes_.assign(pairs.size(), ball_ball);
+  for (uint32_t c = 0; c < pairs.size(); ++c) // already sorted by (i, j)
+    keys_.emplace_back(uint64_t{pairs[c].i} << 32 | pairs[c].j, c);
+  track(open_pairs_, keys_, batch, classes_, in_window);
+}
+
+template <class Wall, size_t Components>
+void ImpactSpectra::track_walls(std::span<const Wall> walls,
+                                const ContactBatchArrays<Components>& batch, bool in_window) {
+  keys_.clear();
+  for (uint32_t c = 0; c < walls.size(); ++c)
+    keys_.emplace_back(uint64_t{walls[c].ball} << 32 | static_cast<uint32_t>(walls[c].feature),
+                       c);
   std::sort(keys_.begin(), keys_.end()); // sorted by ball already, not by feature
   classes_.clear();
   for (const auto& [key, c] : keys_)
-    classes_.push_back(step.walls[c].surface == MILLSIM_SURFACE_LIFTER ? ball_lifter : ball_shell);
-  track(open_walls_, keys_, step.wall_batch, classes_, in_window);
+    classes_.push_back(walls[c].surface == MILLSIM_SURFACE_LIFTER ? ball_lifter : ball_shell);
+  track(open_walls_, keys_, batch, classes_, in_window);
+}
+
+void ImpactSpectra::observe(const StepContacts& step) {
+  const bool in_window = count_step(step.step, step.dt);
+  track_pairs(step.pairs, step.pair_batch, in_window);
+  track_walls(step.walls, step.wall_batch, in_window);
+}
+
+void ImpactSpectra::observe(const StepContacts3d& step) {
+  const bool in_window = count_step(step.step, step.dt);
+  track_pairs(step.pairs, step.pair_batch, in_window);
+  track_walls(step.walls, step.wall_batch, in_window);
+  keys_.clear(); // end-wall contacts come sorted by (ball, wall)
+  for (uint32_t c = 0; c < step.end_walls.size(); ++c)
+    keys_.emplace_back(uint64_t{step.end_walls[c].ball} << 32 |
+                           static_cast<uint32_t>(step.end_walls[c].wall),
+                       c);
+  classes_.assign(keys_.size(), ball_end_wall);
+  track(open_ends_, keys_, step.end_wall_batch, classes_, in_window);
 }
 
 SpectraResult ImpactSpectra::result() const {
   SpectraResult r = closed_;
-  for (const auto* open : {&open_pairs_, &open_walls_})
+  for (const auto* open : {&open_pairs_, &open_walls_, &open_ends_})
     for (const Open& c : *open)
       close(c, r);
   r.window_s = first_step_ == 0 ? 0.0 : static_cast<double>(last_step_ - first_step_ + 1) * dt_;

@@ -6,16 +6,16 @@
 
 namespace millsim::observe {
 
-std::string spectra_csv(const SpectraResult& r, double scale) {
+std::string spectra_csv(const SpectraResult& r, double scale, const std::string& scaling) {
   std::string s = fmt::format(
-      "# impact spectra over a {:.6g} s window, full mill (slice x {:.6g}); a collision is a "
+      "# impact spectra over a {:.6g} s window, full mill ({}); a collision is a "
       "contact from its first to its last step\n"
       "# spectrum: by collision energy [J] or by impact (normal approach) velocity [m/s]; the "
       "first and last bins are open-ended\n"
       "pair_class,spectrum,bin_low,bin_high,events_per_s,power_w\n",
-      r.window_s, scale);
+      r.window_s, scaling);
   const double k = scale / r.window_s;
-  for (int c = 0; c < pair_class_count; ++c) {
+  for (int c = 0; c < r.classes; ++c) {
     for (const auto& [name, bins, spectra] :
          {std::tuple{"energy_j", &r.energy_bins, &r.by_energy},
           std::tuple{"velocity_m_per_s", &r.velocity_bins, &r.by_velocity}}) {
@@ -28,14 +28,15 @@ std::string spectra_csv(const SpectraResult& r, double scale) {
   return s;
 }
 
-std::string wear_csv(const WearResult& r, double scale, double mill_length) {
+std::string wear_csv(const WearResult& r, double scale, const std::string& scaling,
+                     double mill_length) {
   std::string s = fmt::format(
-      "# liner wear map over a {:.6g} s window, full mill (slice x {:.6g}), averaged over {} "
+      "# liner wear map over a {:.6g} s window, full mill ({}), averaged over {} "
       "lifter period(s); arc length s along one period from its first primitive's start\n"
       "# normal: normal damping; shear: tangential damping and friction slip (sliding); "
       "corner rows are vertices (no length)\n"
       "kind,index,surface,s0_m,s1_m,normal_w,shear_w,intensity_w_per_m2\n",
-      r.window_s, scale, r.periods);
+      r.window_s, scaling, r.periods);
   const double k = scale / r.window_s / r.periods;
   for (const WearBin& b : r.bins) {
     const double length = b.s1 - b.s0;
@@ -49,9 +50,23 @@ std::string wear_csv(const WearResult& r, double scale, double mill_length) {
   return s;
 }
 
-std::string occupancy_csv(const OccupancyGrid& g) {
-  std::string s =
-      "# time-averaged solid area fraction, lab frame, cell centres [m]\nx_m,y_m,occupancy\n";
+std::string end_wall_wear_csv(const EndWallWearResult& r) {
+  std::string s = fmt::format(
+      "# end wall wear map over a {:.6g} s window, whole mill (not scaled); rings of the "
+      "contact point's radius from the axis, wall 0 at z = 0, wall 1 at z = length\n"
+      "# normal: normal damping; shear: tangential damping and friction slip (sliding)\n"
+      "wall,r0_m,r1_m,normal_w,shear_w,intensity_w_per_m2\n",
+      r.window_s);
+  const double k = 1.0 / r.window_s;
+  for (const EndWallBin& b : r.bins)
+    s += fmt::format("{},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g}\n", b.wall, b.r0, b.r1,
+                     b.normal * k, b.shear * k, (b.normal + b.shear) * k / b.area());
+  return s;
+}
+
+std::string occupancy_csv(const OccupancyGrid& g, const std::string& what) {
+  std::string s = fmt::format(
+      "# time-averaged solid {} fraction, lab frame, cell centres [m]\nx_m,y_m,occupancy\n", what);
   for (int j = 0; j < g.n; ++j)
     for (int i = 0; i < g.n; ++i) {
       const double v =

@@ -39,15 +39,17 @@ int WearMap::corner_of(int vertex) const {
   return corner_[static_cast<size_t>((vertex % per + per - 1) % per)];
 }
 
-void WearMap::observe(const StepContacts& step) {
-  if (step.step <= start_step_) return;
-  if (first_step_ == 0) first_step_ = step.step;
-  last_step_ = step.step;
-  dt_ = step.dt;
-  const double c = std::cos(step.mill_angle), s = std::sin(step.mill_angle);
+template <class Wall, class Batch>
+void WearMap::add(uint64_t step, double dt, double mill_angle, std::span<const Wall> walls,
+                  const Batch& batch) {
+  if (step <= start_step_) return;
+  if (first_step_ == 0) first_step_ = step;
+  last_step_ = step;
+  dt_ = dt;
+  const double c = std::cos(mill_angle), s = std::sin(mill_angle);
   const int primitives = static_cast<int>(period_.outline.size());
-  for (size_t w = 0; w < step.walls.size(); ++w) {
-    const WallContact& contact = step.walls[w];
+  for (size_t w = 0; w < walls.size(); ++w) {
+    const Wall& contact = walls[w];
     int bin;
     if (contact.feature < primitives) {
       const double mx = c * contact.cx + s * contact.cy; // to the mill frame
@@ -57,9 +59,17 @@ void WearMap::observe(const StepContacts& step) {
       bin = corner_of(contact.feature - primitives);
     }
     WearBin& b = bins_[static_cast<size_t>(bin)];
-    b.normal += step.wall_batch.work_normal_damping[w];
-    b.shear += step.wall_batch.work_tangential_damping[w] + step.wall_batch.work_friction_slip[w];
+    b.normal += batch.work_normal_damping[w];
+    b.shear += batch.work_tangential_damping[w] + batch.work_friction_slip[w];
   }
+}
+
+void WearMap::observe(const StepContacts& step) {
+  add(step.step, step.dt, step.mill_angle, step.walls, step.wall_batch);
+}
+
+void WearMap::observe(const StepContacts3d& step) {
+  add(step.step, step.dt, step.mill_angle, step.walls, step.wall_batch);
 }
 
 WearResult WearMap::result() const {

@@ -4,8 +4,10 @@
 #pragma once
 
 #include "core/contact_observer.hpp"
+#include "core3d/contact_observer_3d.hpp"
 #include "observe/liner_period.hpp"
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,11 +30,13 @@ struct WearResult {
 
 // Contacts on a primitive are binned by where the contact point lies along it (bins of about
 // `bin_length`, at least one per primitive); contacts on a vertex (a convex corner) go to
-// that corner's own entry, which has no length.
-class WearMap : public ContactObserver {
+// that corner's own entry, which has no length. In 3D the contact point's (x, y) places it
+// (the liner is the outline extruded along the axis); end walls are EndWallWear's.
+class WearMap : public ContactObserver, public ContactObserver3d {
 public:
   WearMap(const std::vector<millsim_primitive>& outline, uint64_t start_step, double bin_length);
   void observe(const StepContacts& step) override;
+  void observe(const StepContacts3d& step) override;
   WearResult result() const;
   const LinerPeriod& period() const { return period_; }
   // The bin of primitive k of the whole outline at arc length s along it (for pictures).
@@ -40,6 +44,10 @@ public:
   int corner_of(int vertex) const;
 
 private:
+  template <class Wall, class Batch>
+  void add(uint64_t step, double dt, double mill_angle, std::span<const Wall> walls,
+           const Batch& batch);
+
   LinerPeriod period_;
   uint64_t start_step_;
   uint64_t first_step_ = 0, last_step_ = 0;

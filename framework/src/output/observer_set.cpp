@@ -5,6 +5,8 @@
 #include "observe/morrell_angles.hpp"
 #include "observe/observe_files.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <numbers>
 
@@ -17,6 +19,23 @@ double largest_diameter(const SceneSpec& scene) {
   for (const auto& s : scene.charge.sizes)
     d = std::max(d, s.diameter);
   return d;
+}
+
+std::string scaling_text(ModelKind kind, double scale) {
+  switch (kind) {
+  case ModelKind::slice_2d: return fmt::format("slice x {:.6g}", scale);
+  case ModelKind::slab_3d:
+    return fmt::format("slab x {:.6g}, mill length over slab thickness", scale);
+  case ModelKind::mill_3d: break;
+  }
+  return "not scaled: the whole mill";
+}
+
+// summary.json's key for the model's own (unscaled) power.
+const char* own_power_key(ModelKind kind) {
+  return kind == ModelKind::slice_2d ? "slice_power_w"
+         : kind == ModelKind::slab_3d ? "slab_power_w"
+                                      : "mill_power_w";
 }
 
 double degrees(double radians) {
@@ -32,7 +51,8 @@ double wrapped(double a) {
 } // namespace
 
 ObserverSet::ObserverSet(const SceneSpec& scene, const MillModel& model, std::filesystem::path dir)
-    : dir_(std::move(dir)), mass_scale_(model.mass_scale), mill_length_(scene.mill_length),
+    : dir_(std::move(dir)), kind_(model.kind), scaling_(scaling_text(model.kind, model.mass_scale)),
+      mass_scale_(model.mass_scale), mill_length_(scene.mill_length),
       shell_radius_(0.5 * scene.mill_diameter),
       probe_radius_(0.5 * scene.mill_diameter - largest_diameter(scene)),
       critical_speed_fraction_(scene.critical_speed_fraction), filling_(scene.charge.filling),
@@ -40,9 +60,13 @@ ObserverSet::ObserverSet(const SceneSpec& scene, const MillModel& model, std::fi
   const OutputOptions& o = scene.output;
   const uint64_t start =
       revolution_end_step(model.schedule, scene.time_step, model.schedule.settle_revolutions);
+  const bool end_walls = model.kind == ModelKind::mill_3d;
   if (o.impact_spectra)
-    spectra_ = std::make_unique<ImpactSpectra>(start, o.spectra_bins_per_decade);
+    spectra_ = std::make_unique<ImpactSpectra>(
+        start, o.spectra_bins_per_decade, end_walls ? pair_class_count_3d : pair_class_count);
   if (o.wear_map) wear_ = std::make_unique<WearMap>(outline_, start, o.wear_bin_length);
+  if (o.wear_map && end_walls)
+    end_wear_ = std::make_unique<EndWallWear>(shell_radius_, start, o.wear_bin_length);
   if (o.charge_profile)
     profile_ =
         std::make_unique<ChargeProfile>(shell_radius_, o.profile_cell, o.profile_every, start);
@@ -50,6 +74,9 @@ ObserverSet::ObserverSet(const SceneSpec& scene, const MillModel& model, std::fi
   for (ContactObserver* p : std::initializer_list<ContactObserver*>{spectra_.get(), wear_.get(),
                                                                     profile_.get(), vtk_.get()})
     if (p != nullptr) active_.push_back(p);
+  for (ContactObserver3d* p : std::initializer_list<ContactObserver3d*>{
+           spectra_.get(), wear_.get(), end_wear_.get(), profile_.get(), vtk_.get()})
+    if (p != nullptr) active_3d_.push_back(p);
 }
 
 void ObserverSet::observe(const StepContacts& step) {
@@ -58,28 +85,37 @@ void ObserverSet::observe(const StepContacts& step) {
 }
 
 void ObserverSet::observe(const StepContacts3d& step) {
-  if (vtk_) vtk_->observe(step);
+  for (ContactObserver3d* p : active_3d_)
+    p->observe(step);
 }
 
 void ObserverSet::write_results() const {
   if (spectra_) {
     const SpectraResult r = spectra_->result();
     if (r.window_s > 0.0) {
-      write_file_atomically(dir_ / "impact_spectra.csv", spectra_csv(r, mass_scale_));
+      write_file_atomically(dir_ / "impact_spectra.csv", spectra_csv(r, mass_scale_, scaling_));
       write_spectra_pngs(r, mass_scale_, dir_);
     }
   }
   if (wear_) {
     const WearResult r = wear_->result();
     if (r.window_s > 0.0) {
-      write_file_atomically(dir_ / "wear_map.csv", wear_csv(r, mass_scale_, mill_length_));
+      write_file_atomically(dir_ / "wear_map.csv", wear_csv(r, mass_scale_, scaling_, mill_length_));
       write_wear_png(r, *wear_, mass_scale_, mill_length_, shell_radius_, dir_ / "wear_map.png");
       write_wear_profile_png(r, mass_scale_, mill_length_, dir_ / "wear_profile.png");
     }
   }
+  if (end_wear_) {
+    const EndWallWearResult r = end_wear_->result();
+    if (r.window_s > 0.0) {
+      write_file_atomically(dir_ / "end_wall_wear.csv", end_wall_wear_csv(r));
+      write_end_wall_wear_png(r, dir_ / "end_wall_wear.png");
+    }
+  }
   if (profile_ && profile_->samples() > 0) {
     const OccupancyGrid g = profile_->occupancy();
-    write_file_atomically(dir_ / "charge_occupancy.csv", occupancy_csv(g));
+    write_file_atomically(dir_ / "charge_occupancy.csv",
+                          occupancy_csv(g, is_3d(kind_) ? "volume" : "area"));
     write_profile_png(g, charge_shape(g, probe_radius_),
                       morrell_angles(critical_speed_fraction_, filling_), shell_radius_,
                       dir_ / "charge_profile.png");
@@ -93,6 +129,7 @@ std::vector<std::string> ObserverSet::files() const {
              {"impact_spectra.csv", "impact_energy_density.png", "impact_energy_cumulative.png",
               "impact_velocity_density.png", "impact_velocity_cumulative.png"});
   if (wear_) f.insert(f.end(), {"wear_map.csv", "wear_map.png", "wear_profile.png"});
+  if (end_wear_) f.insert(f.end(), {"end_wall_wear.csv", "end_wall_wear.png"});
   if (profile_) f.insert(f.end(), {"charge_occupancy.csv", "charge_profile.png"});
   if (vtk_) f.insert(f.end(), {"vtk/balls.pvd", "vtk/liner.pvd"});
   return f;
@@ -103,12 +140,14 @@ toml::table ObserverSet::summary() const {
   if (spectra_) {
     const SpectraResult r = spectra_->result();
     toml::table t{{"window_s", r.window_s},
-                  {"scaling", "slice rates x mass_scale, as the power"},
+                  {"scaling", kind_ == ModelKind::slice_2d
+                                  ? std::string("slice rates x mass_scale, as the power")
+                                  : scaling_ + ", as the power"},
                   {"collision", "one contact key (ball pair, or ball and one liner feature) "
                                 "from its first to its last step; impact velocity = normal "
                                 "approach speed in its first step"}};
     double total = 0.0;
-    for (int c = 0; c < pair_class_count; ++c) {
+    for (int c = 0; c < r.classes; ++c) {
       double events = 0.0, energy = 0.0;
       for (size_t b = 0; b < r.energy_bins.size(); ++b) {
         events += r.by_energy[c].events[b];
@@ -121,7 +160,7 @@ toml::table ObserverSet::summary() const {
                            {"power_w", energy * per_s * mass_scale_},
                            {"mean_energy_j", events > 0 ? energy / events : 0.0}});
     }
-    t.insert("slice_power_w", r.window_s > 0 ? total / r.window_s : 0.0);
+    t.insert(own_power_key(kind_), r.window_s > 0 ? total / r.window_s : 0.0);
     out.insert("impact_spectra", std::move(t));
   }
   if (wear_) {
@@ -132,11 +171,21 @@ toml::table ObserverSet::summary() const {
       shear += b.shear;
     }
     const double per_s = r.window_s > 0 ? 1.0 / r.window_s : 0.0;
-    out.insert("wear_map", toml::table{{"window_s", r.window_s},
-                                       {"lifter_periods", r.periods},
-                                       {"normal_power_w", normal * per_s * mass_scale_},
-                                       {"shear_power_w", shear * per_s * mass_scale_},
-                                       {"slice_power_w", (normal + shear) * per_s}});
+    toml::table t{{"window_s", r.window_s},
+                  {"lifter_periods", r.periods},
+                  {"normal_power_w", normal * per_s * mass_scale_},
+                  {"shear_power_w", shear * per_s * mass_scale_},
+                  {own_power_key(kind_), (normal + shear) * per_s}};
+    if (end_wear_) {
+      double end_normal = 0.0, end_shear = 0.0;
+      for (const EndWallBin& b : end_wear_->result().bins) {
+        end_normal += b.normal;
+        end_shear += b.shear;
+      }
+      t.insert("end_wall_normal_power_w", end_normal * per_s);
+      t.insert("end_wall_shear_power_w", end_shear * per_s);
+    }
+    out.insert("wear_map", std::move(t));
   }
   if (profile_ && profile_->samples() > 0) {
     const ChargeShape s = charge_shape(profile_->occupancy(), probe_radius_);
