@@ -56,8 +56,7 @@ struct HandBuilt {
   }
 
   template <class Batch>
-  static void set(Batch& b, size_t c, double rate, double normal, double tangential,
-                  double slip) {
+  static void set(Batch& b, size_t c, double rate, double normal, double tangential, double slip) {
     b.overlap_rate[c] = rate;
     b.work_normal_damping[c] = normal;
     b.work_tangential_damping[c] = tangential;
@@ -72,7 +71,7 @@ struct HandBuilt {
       walls_3d.push_back({2, feature, surface, p[0], p[1]});
     };
     if (step == 2 || step == 3) wall(0, MILLSIM_SURFACE_SHELL, lab(0.1, 0.03)); // s = 0.13
-    if (step == 3) wall(2, MILLSIM_SURFACE_LIFTER, lab(-0.1, -0.02)); // s = 0.12 on 2
+    if (step == 3) wall(2, MILLSIM_SURFACE_LIFTER, lab(-0.1, -0.02));           // s = 0.12 on 2
     if (step == 2) wall(4 + 1, MILLSIM_SURFACE_SHELL, lab(0.1, 0.1));
     if (step >= 2 && step <= 4) ends.push_back({2, 1, 0.03, 0.04}); // radius 0.05
     pair_2d.resize(pairs.size()), pair_3d.resize(pairs.size());
@@ -98,9 +97,8 @@ template <class Observer> void feed_3d(Observer& o, HandBuilt& h, int steps) {
   Balls3d balls(3);
   for (int k = 1; k <= steps; ++k) {
     h.fill(k);
-    o.observe(StepContacts3d{static_cast<uint64_t>(k), k * dt, dt, HandBuilt::angle, 0.0, 0.05,
-                             0.0, balls, h.pairs, h.pair_3d, h.walls_3d, h.wall_3d, h.ends,
-                             h.end_3d});
+    o.observe(StepContacts3d{static_cast<uint64_t>(k), k * dt, dt, HandBuilt::angle, 0.0, 0.05, 0.0,
+                             balls, h.pairs, h.pair_3d, h.walls_3d, h.wall_3d, h.ends, h.end_3d});
   }
 }
 
@@ -121,8 +119,8 @@ double total(const std::vector<double>& v) {
 }
 
 // The bin of `spectrum` holding `events` events: exactly one, checked to hold `value`.
-void expect_one_event(const observe::Spectrum& spectrum, const observe::LogBins& bins,
-                      double value, double energy, const char* what) {
+void expect_one_event(const observe::Spectrum& spectrum, const observe::LogBins& bins, double value,
+                      double energy, const char* what) {
   EXPECT_DOUBLE_EQ(total(spectrum.events), 1.0) << what;
   for (size_t b = 0; b < bins.size(); ++b) {
     if (spectrum.events[b] == 0.0) continue;
@@ -144,12 +142,10 @@ TEST(Observers3d, HandBuiltContactsLandInTheirBins) {
   expect_one_event(r.by_velocity[ball_ball], r.velocity_bins, 0.5, 2 * 1.23e-3, "pair");
   // Ball 2 on primitive 0 (steps 2, 3) and on the corner (step 2) are two shell collisions.
   EXPECT_DOUBLE_EQ(total(r.by_energy[ball_shell].events), 2.0);
-  EXPECT_NEAR(total(r.by_energy[ball_shell].energy),
-              2 * (4e-3 + 1.5e-3) + (8e-3 + 1.5e-3), 1e-15);
+  EXPECT_NEAR(total(r.by_energy[ball_shell].energy), 2 * (4e-3 + 1.5e-3) + (8e-3 + 1.5e-3), 1e-15);
   expect_one_event(r.by_energy[ball_lifter], r.energy_bins, 8e-3 + 1.5e-3, 8e-3 + 1.5e-3,
                    "lifter face");
-  expect_one_event(r.by_energy[ball_end_wall], r.energy_bins, 3 * 2.2e-3, 3 * 2.2e-3,
-                   "end wall");
+  expect_one_event(r.by_energy[ball_end_wall], r.energy_bins, 3 * 2.2e-3, 3 * 2.2e-3, "end wall");
   expect_one_event(r.by_velocity[ball_end_wall], r.velocity_bins, 0.3, 3 * 2.2e-3, "end wall");
 
   observe::WearMap wear(square_outline(), 1, 0.05);
@@ -238,8 +234,8 @@ TEST(Observers3d, ChargeProfileOfACubicLatticeIsPiOverSix) {
   const ContactBatch3dBuffer none;
   for (const auto& [period, length] : {std::pair{axial, 0.0}, std::pair{axial + 0.04, axial}}) {
     observe::ChargeProfile profile(0.1, a / 20, 1.0, 0);
-    profile.observe(StepContacts3d{1, dt, dt, 0.0, 0.0, period, length, balls, {}, none, {}, none,
-                                   {}, none});
+    profile.observe(
+        StepContacts3d{1, dt, dt, 0.0, 0.0, period, length, balls, {}, none, {}, none, {}, none});
     ASSERT_EQ(profile.samples(), 1);
     const observe::OccupancyGrid g = profile.occupancy();
     double inside = 0.0, outside = 0.0, sum = 0.0;
@@ -278,8 +274,8 @@ struct All3d : ContactObserver3d {
 // and in the wear maps (liner and end walls), and the run steps bit for bit as one without
 // observers.
 TEST(Observers3d, WholeMillSpectraAndWearMapsSumToTheLedger) {
-  const SceneSpec s = load_scene(MILLSIM_SOURCE_DIR "/tests/scenes/small_mill_3d.toml",
-                                 {"charge.filling=0.1"});
+  const SceneSpec s =
+      load_scene(MILLSIM_SOURCE_DIR "/tests/scenes/small_mill_3d.toml", {"charge.filling=0.1"});
   MillModel model = build_mill(s);
   Balls3d& thrown = model.setup_3d->balls;
   for (Eigen::Index i = 0; i < thrown.size(); ++i) {
@@ -326,19 +322,17 @@ TEST(Observers3d, WholeMillSpectraAndWearMapsSumToTheLedger) {
   double normal = 0.0, shear = 0.0;
   for (const observe::WearBin& b : wear.result().bins)
     normal += b.normal, shear += b.shear;
-  const double liner_normal = in_window(ball_shell, normal_damping) +
-                              in_window(ball_lifter, normal_damping);
-  const double liner_shear = in_window(ball_shell, tangential_damping) +
-                             in_window(ball_shell, friction_slip) +
-                             in_window(ball_lifter, tangential_damping) +
-                             in_window(ball_lifter, friction_slip);
+  const double liner_normal =
+      in_window(ball_shell, normal_damping) + in_window(ball_lifter, normal_damping);
+  const double liner_shear =
+      in_window(ball_shell, tangential_damping) + in_window(ball_shell, friction_slip) +
+      in_window(ball_lifter, tangential_damping) + in_window(ball_lifter, friction_slip);
   EXPECT_NEAR(normal, liner_normal, 1e-9 * liner_normal);
   EXPECT_NEAR(shear, liner_shear, 1e-9 * liner_shear + 1e-300);
   double end_normal = 0.0, end_shear = 0.0;
   for (const observe::EndWallBin& b : ends.result().bins)
     end_normal += b.normal, end_shear += b.shear;
-  EXPECT_NEAR(end_normal, in_window(ball_end_wall, normal_damping),
-              1e-9 * end_normal);
+  EXPECT_NEAR(end_normal, in_window(ball_end_wall, normal_damping), 1e-9 * end_normal);
   EXPECT_NEAR(end_shear,
               in_window(ball_end_wall, tangential_damping) +
                   in_window(ball_end_wall, friction_slip),
@@ -356,17 +350,19 @@ TEST(Observers3dRun, BothModelsWriteTheObserversFilesScaledAsThePower) {
   for (const char* kind : {"slab", "mill_3d"}) {
     const bool mill = std::string(kind) == "mill_3d";
     const fs::path dir = test::fresh_test_dir(std::string("observers_3d_").append(kind));
-    const std::string scene = MILLSIM_SOURCE_DIR "/tests/scenes/small_" + std::string(kind) + ".toml";
+    const std::string scene =
+        MILLSIM_SOURCE_DIR "/tests/scenes/small_" + std::string(kind) + ".toml";
     const test::CliResult r = test::run_millsim("run " + scene + " -o " + dir.string() + on);
     ASSERT_EQ(r.code, 0) << r.output;
-    for (const char* f : {"impact_spectra.csv", "impact_energy_density.png", "wear_map.csv",
-                          "wear_map.png", "wear_profile.png", "charge_occupancy.csv",
-                          "charge_profile.png"})
+    for (const char* f :
+         {"impact_spectra.csv", "impact_energy_density.png", "wear_map.csv", "wear_map.png",
+          "wear_profile.png", "charge_occupancy.csv", "charge_profile.png"})
       EXPECT_TRUE(fs::exists(dir / f)) << kind << " " << f;
     EXPECT_EQ(fs::exists(dir / "end_wall_wear.csv"), mill) << kind;
     EXPECT_EQ(fs::exists(dir / "end_wall_wear.png"), mill) << kind;
     const std::string spectra = test::read_text(dir / "impact_spectra.csv");
-    EXPECT_NE(spectra.find(mill ? "full mill (not scaled: the whole mill)" : "full mill (slab x "), std::string::npos)
+    EXPECT_NE(spectra.find(mill ? "full mill (not scaled: the whole mill)" : "full mill (slab x "),
+              std::string::npos)
         << spectra.substr(0, 200);
     EXPECT_EQ(spectra.find("ball_end_wall,") != std::string::npos, mill) << kind;
     EXPECT_NE(test::read_text(dir / "charge_occupancy.csv").find("solid volume fraction"),
@@ -379,11 +375,10 @@ TEST(Observers3dRun, BothModelsWriteTheObserversFilesScaledAsThePower) {
     EXPECT_GT(test::json_number(summary, "morrell_toe_deg"), 180.0) << kind;
     if (mill) {
       EXPECT_GT(test::json_number(summary, "end_wall_normal_power_w"), 0.0);
-      EXPECT_NEAR(test::json_number(observed.substr(observed.find("\"ball_end_wall\"")),
-                                    "power_w"),
-                  test::json_number(summary.substr(summary.find("slice_power_by_pair_w")),
-                                    "ball_end_wall"),
-                  1e-3 * measured);
+      EXPECT_NEAR(
+          test::json_number(observed.substr(observed.find("\"ball_end_wall\"")), "power_w"),
+          test::json_number(summary.substr(summary.find("slice_power_by_pair_w")), "ball_end_wall"),
+          1e-3 * measured);
     }
     fs::remove_all(dir);
   }

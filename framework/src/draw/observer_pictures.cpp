@@ -35,8 +35,7 @@ double enter_mill_frame(cairo_t* cr, int pixels, double shell_radius) {
 
 void spectrum_pngs(const SpectraResult& r, double scale, const LogBins& bins,
                    const std::array<Spectrum, pair_class_count_3d>& spectra,
-                   const std::string& what,
-                   const std::filesystem::path& file) {
+                   const std::string& what, const std::filesystem::path& file) {
   // x: log10 of the bin's geometric centre; the open-ended bins are left out of the density
   // (they have no width) but counted in the cumulative curve.
   LinePlot density{fmt::format("power per decade of {} (full mill)", what),
@@ -200,9 +199,14 @@ void write_end_wall_wear_png(const EndWallWearResult& r, const std::filesystem::
                 {},
                 {}};
   for (int wall = 0; wall < 2; ++wall) {
-    PlotSeries normal{fmt::format("wall {} normal", wall), {}, {}, {}, false, wall == 1,
-                      {0.10, 0.30, 0.75}};
-    PlotSeries shear{fmt::format("wall {} shear (sliding)", wall), {}, {}, {}, false, wall == 1,
+    PlotSeries normal{
+        fmt::format("wall {} normal", wall), {}, {}, {}, false, wall == 1, {0.10, 0.30, 0.75}};
+    PlotSeries shear{fmt::format("wall {} shear (sliding)", wall),
+                     {},
+                     {},
+                     {},
+                     false,
+                     wall == 1,
                      {0.85, 0.35, 0.05}};
     for (const EndWallBin& b : r.bins) {
       if (b.wall != wall) continue;

@@ -120,14 +120,14 @@ void ChargeProfile::add(const BallArrays& b, Weight weight) {
 }
 
 void ChargeProfile::observe(const StepContacts& step) {
-  if (sample_due(step.step, step.time, step.dt))
-    add(step.balls, [](double) { return 1.0; });
+  if (sample_due(step.step, step.time, step.dt)) add(step.balls, [](double) { return 1.0; });
 }
 
 void ChargeProfile::observe(const StepContacts3d& step) {
   if (!sample_due(step.step, step.time, step.dt)) return;
   const double axial = step.length > 0.0 ? step.length : step.period;
-  add(step.balls, [axial](double chord_sq) { return std::sqrt(std::max(0.0, chord_sq)) * 2.0 / axial; });
+  add(step.balls,
+      [axial](double chord_sq) { return std::sqrt(std::max(0.0, chord_sq)) * 2.0 / axial; });
 }
 
 OccupancyGrid ChargeProfile::occupancy() const {

@@ -6,7 +6,8 @@
 namespace millsim::observe {
 
 EndWallWear::EndWallWear(double radius, uint64_t start_step, double bin_length)
-    : start_step_(start_step), rings_(std::max(1, static_cast<int>(std::lround(radius / bin_length)))),
+    : start_step_(start_step),
+      rings_(std::max(1, static_cast<int>(std::lround(radius / bin_length)))),
       ring_width_(radius / rings_) {
   for (int wall = 0; wall < 2; ++wall)
     for (int k = 0; k < rings_; ++k)
@@ -24,8 +25,8 @@ void EndWallWear::observe(const StepContacts3d& step) {
     const int ring = std::min(rings_ - 1, static_cast<int>(r / ring_width_));
     EndWallBin& b = bins_[static_cast<size_t>(contact.wall * rings_ + ring)];
     b.normal += step.end_wall_batch.work_normal_damping[c];
-    b.shear += step.end_wall_batch.work_tangential_damping[c] +
-               step.end_wall_batch.work_friction_slip[c];
+    b.shear +=
+        step.end_wall_batch.work_tangential_damping[c] + step.end_wall_batch.work_friction_slip[c];
   }
 }
 

@@ -92,8 +92,7 @@ void ImpactSpectra::track_walls(std::span<const Wall> walls,
                                 const ContactBatchArrays<Components>& batch, bool in_window) {
   keys_.clear();
   for (uint32_t c = 0; c < walls.size(); ++c)
-    keys_.emplace_back(uint64_t{walls[c].ball} << 32 | static_cast<uint32_t>(walls[c].feature),
-                       c);
+    keys_.emplace_back(uint64_t{walls[c].ball} << 32 | static_cast<uint32_t>(walls[c].feature), c);
   std::sort(keys_.begin(), keys_.end()); // sorted by ball already, not by feature
   classes_.clear();
   for (const auto& [key, c] : keys_)
@@ -113,9 +112,8 @@ void ImpactSpectra::observe(const StepContacts3d& step) {
   track_walls(step.walls, step.wall_batch, in_window);
   keys_.clear(); // end-wall contacts come sorted by (ball, wall)
   for (uint32_t c = 0; c < step.end_walls.size(); ++c)
-    keys_.emplace_back(uint64_t{step.end_walls[c].ball} << 32 |
-                           static_cast<uint32_t>(step.end_walls[c].wall),
-                       c);
+    keys_.emplace_back(
+        uint64_t{step.end_walls[c].ball} << 32 | static_cast<uint32_t>(step.end_walls[c].wall), c);
   classes_.assign(keys_.size(), ball_end_wall);
   track(open_ends_, keys_, step.end_wall_batch, classes_, in_window);
 }

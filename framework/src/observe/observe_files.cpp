@@ -59,8 +59,8 @@ std::string end_wall_wear_csv(const EndWallWearResult& r) {
       r.window_s);
   const double k = 1.0 / r.window_s;
   for (const EndWallBin& b : r.bins)
-    s += fmt::format("{},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g}\n", b.wall, b.r0, b.r1,
-                     b.normal * k, b.shear * k, (b.normal + b.shear) * k / b.area());
+    s += fmt::format("{},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g}\n", b.wall, b.r0, b.r1, b.normal * k,
+                     b.shear * k, (b.normal + b.shear) * k / b.area());
   return s;
 }
 

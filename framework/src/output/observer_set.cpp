@@ -23,17 +23,19 @@ double largest_diameter(const SceneSpec& scene) {
 
 std::string scaling_text(ModelKind kind, double scale) {
   switch (kind) {
-  case ModelKind::slice_2d: return fmt::format("slice x {:.6g}", scale);
+  case ModelKind::slice_2d:
+    return fmt::format("slice x {:.6g}", scale);
   case ModelKind::slab_3d:
     return fmt::format("slab x {:.6g}, mill length over slab thickness", scale);
-  case ModelKind::mill_3d: break;
+  case ModelKind::mill_3d:
+    break;
   }
   return "not scaled: the whole mill";
 }
 
 // summary.json's key for the model's own (unscaled) power.
 const char* own_power_key(ModelKind kind) {
-  return kind == ModelKind::slice_2d ? "slice_power_w"
+  return kind == ModelKind::slice_2d  ? "slice_power_w"
          : kind == ModelKind::slab_3d ? "slab_power_w"
                                       : "mill_power_w";
 }
@@ -62,8 +64,8 @@ ObserverSet::ObserverSet(const SceneSpec& scene, const MillModel& model, std::fi
       revolution_end_step(model.schedule, scene.time_step, model.schedule.settle_revolutions);
   const bool end_walls = model.kind == ModelKind::mill_3d;
   if (o.impact_spectra)
-    spectra_ = std::make_unique<ImpactSpectra>(
-        start, o.spectra_bins_per_decade, end_walls ? pair_class_count_3d : pair_class_count);
+    spectra_ = std::make_unique<ImpactSpectra>(start, o.spectra_bins_per_decade,
+                                               end_walls ? pair_class_count_3d : pair_class_count);
   if (o.wear_map) wear_ = std::make_unique<WearMap>(outline_, start, o.wear_bin_length);
   if (o.wear_map && end_walls)
     end_wear_ = std::make_unique<EndWallWear>(shell_radius_, start, o.wear_bin_length);
@@ -100,7 +102,8 @@ void ObserverSet::write_results() const {
   if (wear_) {
     const WearResult r = wear_->result();
     if (r.window_s > 0.0) {
-      write_file_atomically(dir_ / "wear_map.csv", wear_csv(r, mass_scale_, scaling_, mill_length_));
+      write_file_atomically(dir_ / "wear_map.csv",
+                            wear_csv(r, mass_scale_, scaling_, mill_length_));
       write_wear_png(r, *wear_, mass_scale_, mill_length_, shell_radius_, dir_ / "wear_map.png");
       write_wear_profile_png(r, mass_scale_, mill_length_, dir_ / "wear_profile.png");
     }

@@ -8,8 +8,8 @@
 #include "observe/impact_spectra.hpp"
 #include "observe/vtk_series.hpp"
 #include "observe/wear_map.hpp"
-#include "setup/mill_setup.hpp"
 #include "scene/scene.hpp"
+#include "setup/mill_setup.hpp"
 
 #include <toml++/toml.h>
 
