@@ -17,13 +17,6 @@ double grid_extent(const EngineSetup& s, const std::optional<Liner>& liner) {
   throw std::invalid_argument("an engine without a liner needs domain_half_extent");
 }
 
-// How much closer than a ball's radius a primitive must be to be one of the ball's wall
-// candidates, in skins. Between two builds of the wall list a ball moves less than one skin in
-// the lab (the list is never older than the Verlet list, and the ball stays within half a
-// skin of where it was when that was built) and the liner turns less than half a skin at its
-// outer radius: less than 1.5 skins in the mill frame.
-constexpr double wall_margin_skins = 2.0;
-
 std::optional<Liner> make_liner(const std::vector<millsim_primitive>& outline, const Balls& b) {
   if (outline.empty()) return std::nullopt;
   return Liner(outline, b.size() ? b.radius.maxCoeff() + wall_margin_skins * verlet_skin(b) : 0.0);

@@ -14,6 +14,13 @@
 
 namespace millsim {
 
+// How much closer than a ball's radius a primitive must be to be one of the ball's wall
+// candidates, in skins. Between two builds of the wall list a ball moves less than one skin in
+// the lab (the list is never older than the Verlet list, and the ball stays within half a
+// skin of where it was when that was built) and the liner turns less than half a skin at its
+// outer radius: less than 1.5 skins in the mill frame.
+inline constexpr double wall_margin_skins = 2.0;
+
 class LinerHistoryCarry {
 public:
   // Carries the histories of one ball's contacts of last step (`before_count` of them, the

@@ -19,9 +19,10 @@ double grid_extent(const Engine3dSetup& s) {
   throw std::invalid_argument("an engine without a liner needs domain_half_extent");
 }
 
+// Reaching as far as the wall list asks (build_wall_candidates()).
 std::optional<Liner> make_liner(const std::vector<millsim_primitive>& outline, const Balls3d& b) {
   if (outline.empty()) return std::nullopt;
-  return Liner(outline, b.size() ? b.radius.maxCoeff() : 0.0);
+  return Liner(outline, b.size() ? b.radius.maxCoeff() + wall_margin_skins * verlet_skin(b) : 0.0);
 }
 
 void check_law(const std::shared_ptr<const ContactModel>& law, const char* what) {
@@ -82,25 +83,53 @@ Engine3d::Engine3d(Engine3dSetup setup)
   compute_forces(0.0);
 }
 
-void Engine3d::kick(double h, bool drift) {
-  Balls3d& b = balls_;
-  const auto n = static_cast<size_t>(b.size());
-  const double gx = gravity_[0], gy = gravity_[1], gz = gravity_[2];
+namespace {
+
+// target_clones: GCC, and clang from version 14 (as core/engine.cpp's kick).
+#if defined(__x86_64__) &&                                                                         \
+    ((defined(__clang__) && __clang_major__ >= 14) || (defined(__GNUC__) && !defined(__clang__)))
+#define MILLSIM_WIDEST_VECTORS_3D __attribute__((target_clones("avx2", "default")))
+#else
+#define MILLSIM_WIDEST_VECTORS_3D
+#endif
+
+// Half a kick, v += h (F / m + g) and w += h T / I, and with `drift` then x += dt v: one pass
+// over restrict arrays that the compiler vectorises, in the widest vectors of the machine it
+// runs on; AVX2 without FMA does each element's arithmetic as the generic copy does.
+MILLSIM_WIDEST_VECTORS_3D void
+kick_pass(size_t n, double h, const double* g, bool drift, double dt, double* __restrict vx,
+          double* __restrict vy, double* __restrict vz, double* __restrict wx,
+          double* __restrict wy, double* __restrict wz, double* __restrict x, double* __restrict y,
+          double* __restrict z, const double* __restrict fx, const double* __restrict fy,
+          const double* __restrict fz, const double* __restrict tx, const double* __restrict ty,
+          const double* __restrict tz, const double* __restrict inverse_mass,
+          const double* __restrict inverse_inertia) {
+  const double gx = g[0], gy = g[1], gz = g[2];
   for (size_t i = 0; i < n; ++i) {
-    const double im = inverse_mass_[i];
-    const double ii = inverse_inertia_[i];
-    b.vx[i] += h * (fx_[i] * im + gx);
-    b.vy[i] += h * (fy_[i] * im + gy);
-    b.vz[i] += h * (fz_[i] * im + gz);
-    b.wx[i] += h * tx_[i] * ii;
-    b.wy[i] += h * ty_[i] * ii;
-    b.wz[i] += h * tz_[i] * ii;
+    const double im = inverse_mass[i];
+    const double ii = inverse_inertia[i];
+    vx[i] += h * (fx[i] * im + gx);
+    vy[i] += h * (fy[i] * im + gy);
+    vz[i] += h * (fz[i] * im + gz);
+    wx[i] += h * tx[i] * ii;
+    wy[i] += h * ty[i] * ii;
+    wz[i] += h * tz[i] * ii;
     if (drift) {
-      b.x[i] += dt_ * b.vx[i];
-      b.y[i] += dt_ * b.vy[i];
-      b.z[i] += dt_ * b.vz[i];
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+      z[i] += dt * vz[i];
     }
   }
+}
+
+} // namespace
+
+void Engine3d::kick(double h, bool drift) {
+  Balls3d& b = balls_;
+  kick_pass(static_cast<size_t>(b.size()), h, gravity_.data(), drift, dt_, b.vx.data(),
+            b.vy.data(), b.vz.data(), b.wx.data(), b.wy.data(), b.wz.data(), b.x.data(),
+            b.y.data(), b.z.data(), fx_.data(), fy_.data(), fz_.data(), tx_.data(), ty_.data(),
+            tz_.data(), inverse_mass_.data(), inverse_inertia_.data());
 }
 
 void Engine3d::step() {
@@ -121,9 +150,13 @@ void Engine3d::notify_observer() const {
 void Engine3d::compute_forces(double elapsed) {
   for (auto* a : {&fx_, &fy_, &fz_, &tx_, &ty_, &tz_})
     a->setZero();
-  if (neighbours_stale()) build_neighbours();
+  const bool rebuild = neighbours_stale();
+  if (rebuild) build_neighbours();
   ball_ball_forces(elapsed);
-  if (liner_) ball_liner_forces(elapsed);
+  if (liner_) {
+    if (rebuild || !wall_list_valid_ || wall_list_turned()) build_wall_candidates();
+    ball_liner_forces(elapsed);
+  }
   if (length_ > 0.0) end_wall_forces(elapsed);
 }
 
@@ -144,55 +177,160 @@ void Engine3d::build_neighbours() {
   x_at_build_ = b.x;
   y_at_build_ = b.y;
   z_at_build_ = b.z;
+  derive_neighbour_constants();
   carry_pair_histories(neighbours_, previous_pairs_, previous_pair_history_.data(),
                        pair_batch_.history_width, neighbour_history_);
 }
 
-void Engine3d::ball_ball_forces(double elapsed) {
-  const size_t n = select_touching_pairs();
-  fill_pair_batch(n);
-  millsim_contact_batch_3d view = pair_batch_.view(elapsed);
-  if (n > 0) evaluate_ball_ball(view);
-  apply_pair_forces(n);
-  std::swap(previous_pairs_, pairs_);
-  previous_pair_history_.assign(pair_batch_.history.begin(), pair_batch_.history.end());
-}
-
-size_t Engine3d::select_touching_pairs() {
-  const Balls3d& b = balls_;
-  const size_t width = pair_batch_.history_width;
-  contact_slots_.clear();
+// The same expressions as the contact passes would compute step by step, so that keeping
+// them changes no bit.
+void Engine3d::derive_neighbour_constants() {
+  const double* radius = balls_.radius.data();
+  const double* mass = balls_.mass.data();
+  const double* z = z_at_build_.data();
+  neighbour_constants_.resize(neighbours_.size());
   for (size_t k = 0; k < neighbours_.size(); ++k) {
     const uint32_t i = neighbours_[k].i;
     const uint32_t j = neighbours_[k].j;
-    const double dx = b.x[i] - b.x[j];
-    const double dy = b.y[i] - b.y[j];
-    const double dz = minimum_image(b.z[i] - b.z[j], period_, inverse_period_);
-    const double reach = b.radius[i] + b.radius[j];
-    if (dx * dx + dy * dy + dz * dz < reach * reach)
-      contact_slots_.push_back(static_cast<uint32_t>(k));
-    else // a pair that does not touch forgets its history
-      std::fill_n(neighbour_history_.data() + k * width, width, 0.0);
+    const double reach = radius[i] + radius[j];
+    neighbour_constants_[k] = {reach * reach,
+                               period_ * std::rint((z[i] - z[j]) * inverse_period_),
+                               radius[i] * radius[j] / (radius[i] + radius[j]),
+                               mass[i] * mass[j] / (mass[i] + mass[j])};
   }
-  return contact_slots_.size();
 }
 
-void Engine3d::fill_pair_batch(size_t n) {
+bool Engine3d::wall_list_turned() const {
+  return std::abs(mill_angle_ - wall_list_angle_) * liner_->outer_radius() > 0.5 * skin_;
+}
+
+void Engine3d::build_wall_candidates() {
   const Balls3d& b = balls_;
-  const size_t width = pair_batch_.history_width;
+  const double cos_a = std::cos(mill_angle_);
+  const double sin_a = std::sin(mill_angle_);
+  wall_balls_.clear();
+  wall_candidate_start_.assign(1, 0);
+  wall_candidates_.clear();
+  for (uint32_t i = 0; i < static_cast<uint32_t>(b.size()); ++i) {
+    const double mx = cos_a * b.x[i] + sin_a * b.y[i];
+    const double my = -sin_a * b.x[i] + cos_a * b.y[i];
+    liner_->nearby(mx, my, b.radius[i] + wall_margin_skins * skin_, wall_candidates_);
+    if (wall_candidates_.size() == wall_candidate_start_.back()) continue;
+    wall_balls_.push_back(i);
+    wall_candidate_start_.push_back(static_cast<uint32_t>(wall_candidates_.size()));
+  }
+  wall_list_angle_ = mill_angle_;
+  wall_list_valid_ = true;
+}
+
+namespace {
+
+constexpr size_t any_width = SIZE_MAX; // the history width read from the batch
+
+} // namespace
+
+void Engine3d::ball_ball_forces(double elapsed) {
+  switch (pair_batch_.history_width) {
+  case 3:
+    return ball_ball_forces_of_width<3>(elapsed);
+  case 4:
+    return ball_ball_forces_of_width<4>(elapsed);
+  default:
+    return ball_ball_forces_of_width<any_width>(elapsed);
+  }
+}
+
+namespace {
+
+// A history row of Width doubles (any_width: `width`), copied, or zeroed for `from` null.
+template <size_t Width>
+[[gnu::always_inline]] inline void copy_row(const double* from, double* to, size_t width) {
+  if constexpr (Width == any_width) {
+    carry_history(from, to, width);
+  } else {
+    for (size_t a = 0; a < Width; ++a)
+      to[a] = from ? from[a] : 0.0;
+  }
+}
+
+} // namespace
+
+// The three passes, always inlined into ball_ball_forces_of_width, take raw pointers and
+// local accumulators, as the 2D engine's: the compiler cannot keep a member or an Eigen
+// array's element in a register across the stores into the batch's arrays.
+
+// Which listed pairs touch: the slot is always written and the count only advances on a
+// contact (a branch would often be mispredicted). A pair that does not touch forgets its
+// history.
+template <size_t Width>
+[[gnu::always_inline]] inline size_t Engine3d::select_touching_pairs() {
+  const double* x = balls_.x.data();
+  const double* y = balls_.y.data();
+  const double* z = balls_.z.data();
+  const BallPair* listed_pairs = neighbours_.data();
+  const PairConstants3d* constants = neighbour_constants_.data();
+  const size_t listed = neighbours_.size();
+  const size_t width = Width == any_width ? pair_batch_.history_width : Width;
+  double* listed_history = neighbour_history_.data();
+  contact_slots_.resize(listed);
+  uint32_t* slot = contact_slots_.data();
+  size_t n = 0;
+  for (size_t k = 0; k < listed; ++k) {
+    const uint32_t i = listed_pairs[k].i;
+    const uint32_t j = listed_pairs[k].j;
+    const double dx = x[i] - x[j];
+    const double dy = y[i] - y[j];
+    const double dz = (z[i] - z[j]) - constants[k].z_shift; // the minimum image
+    const bool touching = dx * dx + dy * dy + dz * dz < constants[k].reach_squared;
+    slot[n] = static_cast<uint32_t>(k);
+    n += touching;
+    double* row = listed_history + k * width;
+    copy_row<Width>(touching ? row : nullptr, row, width); // kept, or zeroed
+  }
+  return n;
+}
+
+// The n contacts in list order, which is (i, j) order: the law's inputs and the history rows
+// of the listed pairs.
+template <size_t Width>
+[[gnu::always_inline]] inline void Engine3d::fill_pair_batch(size_t n) {
+  const Balls3d& b = balls_;
+  const double* x = b.x.data();
+  const double* y = b.y.data();
+  const double* z = b.z.data();
+  const double* vx = b.vx.data();
+  const double* vy = b.vy.data();
+  const double* vz = b.vz.data();
+  const double* wx = b.wx.data();
+  const double* wy = b.wy.data();
+  const double* wz = b.wz.data();
+  const double* radius = b.radius.data();
+  const BallPair* listed_pairs = neighbours_.data();
+  const PairConstants3d* constants = neighbour_constants_.data();
+  const uint32_t* slot = contact_slots_.data();
+  const size_t width = Width == any_width ? pair_batch_.history_width : Width;
+  const double* listed_history = neighbour_history_.data();
   ContactBatch3dBuffer& batch = pair_batch_;
   batch.resize(n);
   pairs_.resize(n);
+  BallPair* pairs = pairs_.data();
+  double* normal = batch.normal.data();
+  double* tangential_velocity = batch.tangential_velocity.data();
+  double* relative_spin = batch.relative_spin.data();
+  double* overlap_of = batch.overlap.data();
+  double* overlap_rate = batch.overlap_rate.data();
+  double* r_eff = batch.r_eff.data();
+  double* m_eff = batch.m_eff.data();
+  double* history = batch.history.data();
   double max_ratio = max_overlap_ratio_;
   for (size_t c = 0; c < n; ++c) {
-    const uint32_t k = contact_slots_[c];
-    const BallPair p = neighbours_[k];
+    const uint32_t k = slot[c];
+    const BallPair p = listed_pairs[k];
     const uint32_t i = p.i;
     const uint32_t j = p.j;
-    const double d[3] = {b.x[i] - b.x[j], b.y[i] - b.y[j],
-                         minimum_image(b.z[i] - b.z[j], period_, inverse_period_)};
+    const double d[3] = {x[i] - x[j], y[i] - y[j], (z[i] - z[j]) - constants[k].z_shift};
     const double dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    double* nv = batch.normal.data() + 3 * c;
+    double* nv = normal + 3 * c;
     if (dist > 0.0) { // the 2D engine's arithmetic, so that a charge in one plane follows it
       const double inverse_dist = 1.0 / dist;
       for (int a = 0; a < 3; ++a)
@@ -200,55 +338,112 @@ void Engine3d::fill_pair_batch(size_t n) {
     } else {
       nv[0] = 1.0, nv[1] = 0.0, nv[2] = 0.0;
     }
-    const double ri = b.radius[i];
-    const double rj = b.radius[j];
+    const double ri = radius[i];
+    const double rj = radius[j];
     const double overlap = ri + rj - dist;
     // The contact point is the middle of the overlap: a_i, a_j from the centres.
     const double ai = ri - 0.5 * overlap;
     const double aj = rj - 0.5 * overlap;
-    const double dv[3] = {b.vx[i] - b.vx[j], b.vy[i] - b.vy[j], b.vz[i] - b.vz[j]};
-    const double spin[3] = {ai * b.wx[i] + aj * b.wx[j], ai * b.wy[i] + aj * b.wy[j],
-                            ai * b.wz[i] + aj * b.wz[j]};
+    const double dv[3] = {vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]};
+    const double spin[3] = {ai * wx[i] + aj * wx[j], ai * wy[i] + aj * wy[j],
+                            ai * wz[i] + aj * wz[j]};
     double spin_x_n[3];
     cross(spin, nv, spin_x_n);
     const double rate = dv[0] * nv[0] + dv[1] * nv[1] + dv[2] * nv[2];
-    double* vt = batch.tangential_velocity.data() + 3 * c;
+    double* vt = tangential_velocity + 3 * c;
     for (int a = 0; a < 3; ++a)
       vt[a] = dv[a] - rate * nv[a] - spin_x_n[a]; // (spin x n) . n = 0
-    double* ws = batch.relative_spin.data() + 3 * c;
-    ws[0] = b.wx[i] - b.wx[j];
-    ws[1] = b.wy[i] - b.wy[j];
-    ws[2] = b.wz[i] - b.wz[j];
-    batch.overlap[c] = overlap;
-    batch.overlap_rate[c] = -rate;
-    batch.r_eff[c] = ri * rj / (ri + rj);
-    batch.m_eff[c] = b.mass[i] * b.mass[j] / (b.mass[i] + b.mass[j]);
+    double* ws = relative_spin + 3 * c;
+    ws[0] = wx[i] - wx[j];
+    ws[1] = wy[i] - wy[j];
+    ws[2] = wz[i] - wz[j];
+    overlap_of[c] = overlap;
+    overlap_rate[c] = -rate;
+    r_eff[c] = constants[k].r_eff;
+    m_eff[c] = constants[k].m_eff;
     max_ratio = std::max(max_ratio, overlap / std::min(ri, rj));
-    pairs_[c] = p;
+    pairs[c] = p;
     // The law's row as it left it; evaluate_3d turns its tangent vectors into this plane.
-    std::copy_n(neighbour_history_.data() + k * width, width, batch.history.data() + c * width);
+    copy_row<Width>(listed_history + k * width, history + c * width, width);
   }
   max_overlap_ratio_ = max_ratio;
 }
 
-void Engine3d::apply_pair_forces(size_t n) {
+// The law's outputs onto the balls' forces and torques and the ledger; each contact's history
+// back into its listed pair's row.
+template <size_t Width>
+[[gnu::always_inline]] inline void Engine3d::apply_pair_forces(size_t n) {
   const ContactBatch3dBuffer& batch = pair_batch_;
-  const size_t width = batch.history_width;
-  double output_sum = 0.0;
+  const double* radius = balls_.radius.data();
+  const BallPair* pairs = pairs_.data();
+  const uint32_t* slot = contact_slots_.data();
+  const size_t width = Width == any_width ? batch.history_width : Width;
+  const double* normal = batch.normal.data();
+  const double* force_normal = batch.force_normal.data();
+  const double* force_tangential = batch.force_tangential.data();
+  const double* torque_rolling = batch.torque_rolling.data();
+  const double* overlap = batch.overlap.data();
+  const double* work_normal = batch.work_normal_damping.data();
+  const double* work_tangential = batch.work_tangential_damping.data();
+  const double* work_slip = batch.work_friction_slip.data();
+  const double* history = batch.history.data();
+  double* listed_history = neighbour_history_.data();
+  double* fx = fx_.data();
+  double* fy = fy_.data();
+  double* fz = fz_.data();
+  double* tx = tx_.data();
+  double* ty = ty_.data();
+  double* tz = tz_.data();
+  auto& ledger = ledger_.dissipated[ball_ball];
+  double normal_damping_work = ledger[normal_damping];
+  double tangential_damping_work = ledger[tangential_damping];
+  double slip_work = ledger[friction_slip];
+  double output_sum = 0.0; // non-finite when any output is
   for (size_t c = 0; c < n; ++c) {
-    const uint32_t i = pairs_[c].i;
-    const uint32_t j = pairs_[c].j;
-    const ContactForce3d force = contact_force(batch, c);
-    const double* roll = batch.torque_rolling.data() + 3 * c;
-    const double half = 0.5 * batch.overlap[c];
-    add_contact_to_ball(i, force.f, balls_.radius[i] - half, force.n_x_ft, roll, 1.0);
-    add_contact_to_ball(j, force.f, balls_.radius[j] - half, force.n_x_ft, roll, -1.0);
-    batch.book_work(c, ledger_.dissipated[ball_ball]);
-    output_sum += batch.output_sum(c);
-    std::copy_n(batch.history.data() + c * width, width,
-                neighbour_history_.data() + contact_slots_[c] * width);
+    const uint32_t i = pairs[c].i;
+    const uint32_t j = pairs[c].j;
+    const double* nv = normal + 3 * c;
+    const double* ft = force_tangential + 3 * c;
+    const double* roll = torque_rolling + 3 * c;
+    const double fn = force_normal[c];
+    const double f[3] = {fn * nv[0] + ft[0], fn * nv[1] + ft[1], fn * nv[2] + ft[2]};
+    double n_x_ft[3];
+    cross(nv, ft, n_x_ft);
+    const double half = 0.5 * overlap[c];
+    // Torque of F_t at the contact point: -a n x F_t (the normal force has none); the
+    // reaction on j, and the opposite rolling torque.
+    const double ai = radius[i] - half;
+    const double aj = radius[j] - half;
+    fx[i] += f[0], fy[i] += f[1], fz[i] += f[2];
+    tx[i] += -ai * n_x_ft[0] + roll[0];
+    ty[i] += -ai * n_x_ft[1] + roll[1];
+    tz[i] += -ai * n_x_ft[2] + roll[2];
+    fx[j] -= f[0], fy[j] -= f[1], fz[j] -= f[2];
+    tx[j] += -aj * n_x_ft[0] - roll[0];
+    ty[j] += -aj * n_x_ft[1] - roll[1];
+    tz[j] += -aj * n_x_ft[2] - roll[2];
+    normal_damping_work += work_normal[c];
+    tangential_damping_work += work_tangential[c];
+    slip_work += work_slip[c];
+    output_sum += fn + ft[0] + ft[1] + ft[2] + roll[0] + roll[1] + roll[2] + work_normal[c] +
+                  work_tangential[c] + work_slip[c];
+    copy_row<Width>(history + c * width, listed_history + slot[c] * width, width);
   }
+  ledger[normal_damping] = normal_damping_work;
+  ledger[tangential_damping] = tangential_damping_work;
+  ledger[friction_slip] = slip_work;
   check_law_output(output_sum, *ball_ball_, "3D ball-ball", time_, "force_3d()");
+}
+
+template <size_t Width> void Engine3d::ball_ball_forces_of_width(double elapsed) {
+  const size_t n = select_touching_pairs<Width>();
+  fill_pair_batch<Width>(n);
+  millsim_contact_batch_3d view = pair_batch_.view(elapsed);
+  if (n > 0) evaluate_ball_ball(view);
+  apply_pair_forces<Width>(n);
+  std::swap(previous_pairs_, pairs_);
+  // The batch's history is refilled from the listed rows before the law sees it again.
+  previous_pair_history_.swap(pair_batch_.history);
 }
 
 void Engine3d::ball_liner_forces(double elapsed) {
@@ -305,19 +500,19 @@ void Engine3d::fill_liner_batch() {
   const Balls3d& b = balls_;
   const double cos_a = std::cos(mill_angle_);
   const double sin_a = std::sin(mill_angle_);
-  const double inner = liner_->inner_radius();
   const size_t width = wall_batch_.history_width;
   walls_.clear();
   wall_batch_.resize(0);
   size_t old_begin = 0; // last step's contacts of the current ball: [old_begin, old_end)
-  for (uint32_t i = 0; i < static_cast<uint32_t>(b.size()); ++i) {
+  for (size_t w = 0; w < wall_balls_.size(); ++w) {
+    const uint32_t i = wall_balls_[w];
     const double ri = b.radius[i];
-    const double from_axis = ri + std::sqrt(b.x[i] * b.x[i] + b.y[i] * b.y[i]);
-    if (from_axis <= inner) continue; // nowhere near the liner
     const double mx = cos_a * b.x[i] + sin_a * b.y[i];
     const double my = -sin_a * b.x[i] + cos_a * b.y[i];
     touches_.clear();
-    liner_->touches(mx, my, ri, touches_);
+    liner_->touches_among({wall_candidates_.data() + wall_candidate_start_[w],
+                           wall_candidate_start_[w + 1] - wall_candidate_start_[w]},
+                          mx, my, ri, touches_);
     size_t old_end = 0;
     std::tie(old_begin, old_end) = contacts_of_ball(previous_walls_, i, old_begin);
     if (touches_.empty()) continue;

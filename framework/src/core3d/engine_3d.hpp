@@ -127,17 +127,26 @@ private:
   void compute_forces(double elapsed);
   bool neighbours_stale() const;
   void build_neighbours();
+  // What each listed pair keeps while the list lasts (from the list and the positions it was
+  // built at; also after restore()).
+  void derive_neighbour_constants();
   // The ball-ball forces in three passes: which listed pairs touch (how many; the rest
-  // forget their history), the law's inputs of those, the law's outputs onto the balls.
+  // forget their history), the law's inputs of those, the law's outputs onto the balls;
+  // compiled for the common history widths (3: a tangent vector; 4: and a scalar).
   void ball_ball_forces(double elapsed);
-  size_t select_touching_pairs();
-  void fill_pair_batch(size_t n);
-  void apply_pair_forces(size_t n);
+  template <size_t Width> void ball_ball_forces_of_width(double elapsed);
+  template <size_t Width> size_t select_touching_pairs();
+  template <size_t Width> void fill_pair_batch(size_t n);
+  template <size_t Width> void apply_pair_forces(size_t n);
   // Adds a contact's force f (sign +1) or its reaction (sign -1) to ball i, with the torque
   // of its tangential force at the contact point a [m] from the centre, -a n x F_t given as
   // n_x_ft, and the rolling torque (times sign).
   void add_contact_to_ball(uint32_t i, const double* f, double a, const double* n_x_ft,
                            const double* roll, double sign);
+  // The balls near the liner and the primitives each can reach, as the 2D engine's wall list
+  // (rebuilt with the Verlet list and whenever the liner has turned half a skin).
+  bool wall_list_turned() const;
+  void build_wall_candidates();
   // The ball-liner forces: the batch of every ball's liner contacts (fill_liner_contact: the
   // law's inputs of contact c of ball i), then the law's outputs onto the balls.
   void ball_liner_forces(double elapsed);
@@ -187,6 +196,13 @@ private:
   Eigen::ArrayXd inflated_radius_, x_at_build_, y_at_build_, z_at_build_;
   PeriodicGrid grid_;
   std::vector<BallPair> neighbours_;
+  // Per listed pair: (r_i + r_j)^2, the axial image shift that the minimum image subtracts
+  // (period x the nearest integer of dz / period at the build: it cannot change for a pair
+  // while it touches, as the slab is at least twice the list's reach), r_eff and m_eff.
+  struct PairConstants3d {
+    double reach_squared, z_shift, r_eff, m_eff;
+  };
+  std::vector<PairConstants3d> neighbour_constants_;
   std::vector<double> neighbour_history_;
   std::vector<uint32_t> contact_slots_;
   std::vector<BallPair> pairs_, previous_pairs_;
@@ -195,6 +211,11 @@ private:
 
   std::vector<WallContact3d> walls_, previous_walls_;
   std::vector<LinerTouch> touches_;
+  std::vector<uint32_t> wall_balls_;           // ascending
+  std::vector<uint32_t> wall_candidate_start_; // candidates of wall_balls_[w]: [start[w], start[w+1])
+  std::vector<int32_t> wall_candidates_;
+  double wall_list_angle_ = 0.0;
+  bool wall_list_valid_ = false;
   ContactBatch3dBuffer wall_batch_;
   std::vector<double> previous_wall_history_;
   LinerHistoryCarry carry_liner_histories_;

@@ -66,6 +66,8 @@ void Engine3d::restore(BinaryReader& in) {
     previous_walls_.push_back({key.ball, key.feature, 0, 0.0, 0.0});
   previous_wall_history_ = in.get_vector<double>();
   check_restored();
+  derive_neighbour_constants();
+  wall_list_valid_ = false; // rebuilt at the next step from the restored positions
 }
 
 // Plausibility: sizes that fit the laws, indices in range, numbers finite, time and step

@@ -11,9 +11,11 @@
 
 namespace millsim {
 
-// z - period * round(z / period): the minimum image of an axial separation [m].
+// z - period * round(z / period): the minimum image of an axial separation [m]. rint gives
+// nearbyint's value (round half to even, the sign of zero kept; only the inexact flag
+// differs) and, under -fno-trapping-math, GCC computes it inline instead of calling libm.
 inline double minimum_image(double dz, double period, double inverse_period) {
-  return dz - period * std::nearbyint(dz * inverse_period);
+  return dz - period * std::rint(dz * inverse_period);
 }
 
 class PeriodicGrid {
