@@ -91,6 +91,8 @@ void Engine3d::restore(BinaryReader& in) {
     end_wall_work_ = in.get<double>();
   }
   check_restored();
+  derive_neighbour_constants();
+  wall_list_valid_ = false; // rebuilt at the next step from the restored positions
 }
 
 // Plausibility: sizes that fit the laws, indices in range, numbers finite, time and step
