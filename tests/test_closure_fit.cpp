@@ -125,13 +125,13 @@ TEST(CalibrateClosureCli, BoundsTheSliceCannotCrossTheReferenceInAreRefused) {
 }
 
 struct BadInput {
-  std::string args, expected;
+  std::string name, args, expected;
 };
 
 class CalibrateClosureInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CalibrateClosureInput, IsRefusedBeforeAnythingRuns) {
-  const auto dir = test::fresh_test_dir("calibrate_closure_input");
+  const auto dir = test::fresh_test_dir("calibrate_closure_input_" + GetParam().name);
   const auto r = test::run_millsim("calibrate closure " + test::small_mill_scene + " " +
                                    GetParam().args + " --output " + dir.string());
   EXPECT_EQ(r.code, 2) << r.output;
@@ -142,13 +142,16 @@ TEST_P(CalibrateClosureInput, IsRefusedBeforeAnythingRuns) {
 INSTANTIATE_TEST_SUITE_P(
     Refusals, CalibrateClosureInput,
     ::testing::Values(
-        BadInput{"--parameter contact.rolling_fricton --bounds 0,0.2", "rolling_fricton"},
-        BadInput{"--parameter model.slab_thickness --bounds 0.05,0.2", "3D only"},
-        BadInput{"--parameter contact.rolling_friction --bounds 0.2,0.1", "LO must be below HI"},
-        BadInput{"--parameter contact.law --bounds 0,1", "contact.law"},
-        BadInput{"--parameter run.revolutions --bounds 1,3", "run.revolutions"},
-        BadInput{"--parameter contact.friction --bounds 0.2,0.8 --reference-set model.kind=mill_3d",
-                 "--reference-kind"}));
+        BadInput{"MisspeltKey", "--parameter contact.rolling_fricton --bounds 0,0.2", "rolling_fricton"},
+        BadInput{"ThreeDOnlyKey", "--parameter model.slab_thickness --bounds 0.05,0.2", "3D only"},
+        BadInput{"BoundsReversed", "--parameter contact.rolling_friction --bounds 0.2,0.1",
+                 "LO must be below HI"},
+        BadInput{"TextKey", "--parameter contact.law --bounds 0,1", "contact.law"},
+        BadInput{"IntegerKey", "--parameter run.revolutions --bounds 1,3", "run.revolutions"},
+        BadInput{"KindSetTwice",
+                 "--parameter contact.friction --bounds 0.2,0.8 --reference-set model.kind=mill_3d",
+                 "--reference-kind"}),
+    [](const ::testing::TestParamInfo<BadInput>& input) { return input.param.name; });
 
 } // namespace
 } // namespace millsim
