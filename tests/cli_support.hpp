@@ -11,6 +11,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "scratch_dir.hpp"
+
 namespace millsim::test {
 
 struct CliResult {
@@ -42,7 +44,7 @@ inline std::string read_text(const std::filesystem::path& p) {
 }
 
 inline std::filesystem::path fresh_test_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("millsim_test_" + name);
+  const auto dir = test_scratch_root() / ("millsim_test_" + name);
   std::filesystem::remove_all(dir);
   return dir;
 }

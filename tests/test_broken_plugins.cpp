@@ -131,7 +131,7 @@ TEST(BrokenPlugins, AWrongParameterCountIsRefused) {
 }
 
 TEST(BrokenPlugins, ALawReturningNanStopsTheRunWithExitThree) {
-  const fs::path out = fs::temp_directory_path() / "millsim_nan_law";
+  const fs::path out = millsim::test::test_scratch_root() / "millsim_nan_law";
   fs::remove_all(out);
   const test::CliResult r = test::run_shell(
       "MILLSIM_PLUGIN_PATH=" + (broken_dir / "nan_forces").string() + " " + MILLSIM_CLI + " run " +

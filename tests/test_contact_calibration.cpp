@@ -215,7 +215,7 @@ TEST(ContactCalibration, StartUpPreparesEachModelOnce) {
 }
 
 TEST(ContactCalibration, CommandWritesContactJsonAndTheCalibratedScene) {
-  const fs::path dir = fs::temp_directory_path() / "millsim_calibrate_contact";
+  const fs::path dir = millsim::test::test_scratch_root() / "millsim_calibrate_contact";
   fs::remove_all(dir);
   const std::string scene = MILLSIM_SOURCE_DIR "/examples/scenes/standard.toml";
   const CliResult cli = run_millsim("calibrate contact " + scene +

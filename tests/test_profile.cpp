@@ -4,6 +4,7 @@
 #include "core/liner.hpp"
 #include "core/outline_check.hpp"
 #include "outline_sampling.hpp"
+#include "scratch_dir.hpp"
 #include "scene/liner_profile.hpp"
 #include "setup/mill_setup.hpp"
 #include "scene/scene_reader.hpp"
@@ -25,7 +26,7 @@ namespace {
 constexpr double shell_radius = 0.381; // [m]
 
 fs::path write_profile(const std::string& name, const std::string& text) {
-  const fs::path file = fs::temp_directory_path() / ("millsim_profile_" + name + ".csv");
+  const fs::path file = millsim::test::test_scratch_root() / ("millsim_profile_" + name + ".csv");
   std::ofstream(file) << text;
   return file;
 }

@@ -1,6 +1,7 @@
 // Scene reading: values, defaults, overrides and every kind of bad input.
 #include "setup/mill_setup.hpp"
 #include "scene_test_support.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -216,7 +217,7 @@ TEST(Scene, CriticalTimeStepMatchesTheClosedForm) {
 
 TEST(Scene, PluginPathsComeFirst) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "millsim_test_plugin_path";
+  const fs::path dir = millsim::test::test_scratch_root() / "millsim_test_plugin_path";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path source = fs::path(MILLSIM_TEST_PLUGIN_DIR) / "linear_spring_dashpot.so";
@@ -229,7 +230,7 @@ TEST(Scene, PluginPathsComeFirst) {
 
 TEST(Registry, APluginWhoseNameIsNotItsFileIsRefused) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "millsim_test_renamed_plugin";
+  const fs::path dir = millsim::test::test_scratch_root() / "millsim_test_renamed_plugin";
   fs::remove_all(dir);
   fs::create_directories(dir);
   fs::copy_file(fs::path(MILLSIM_TEST_PLUGIN_DIR) / "linear_spring_dashpot.so", dir / "renamed.so");

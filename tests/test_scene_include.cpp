@@ -1,6 +1,7 @@
 // `include = ...` in scene files: fragments join the scene, and nothing is silently replaced.
 #include "scene/scene_reader.hpp"
 #include "scene_test_support.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@ namespace fs = std::filesystem;
 class SceneInclude : public ::testing::Test {
 protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
+    dir_ = millsim::test::test_scratch_root() /
            ("millsim_include_" + std::string(
                                      ::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);

@@ -39,7 +39,7 @@ fs::path write_study(const fs::path& dir, const std::string& extra = "") {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("millsim_sweep_" + name);
+  const fs::path dir = millsim::test::test_scratch_root() / ("millsim_sweep_" + name);
   fs::remove_all(dir);
   return dir;
 }
