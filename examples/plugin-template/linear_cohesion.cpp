@@ -101,24 +101,24 @@ struct LinearCohesion {
   // One contact: inputs in `c` (overlap, rates, r_eff, m_eff, dt; see millsim/plugin_api.h
   // for the sign conventions), history in/out, forces and dissipated work out. Called for
   // every contact of a batch; must not throw.
-  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history_row,
                     millsim::sdk::ContactOutput& out) noexcept {
     const double f_max = p.mu * std::max(normal_force(p, c, out), 0.0);
     const double gamma_t = 2.0 * p.zeta * std::sqrt(p.k_t * c.m_eff);
-    millsim::sdk::coulomb_spring_dashpot(p.k_t, gamma_t, f_max, c, history[0], out);
+    millsim::sdk::coulomb_spring_dashpot(p.k_t, gamma_t, f_max, c, history_row[0], out);
   }
 
   // One 3D contact (optional: without force_3d the law runs 2D scenes only). Vectors are
   // millsim::sdk::Vec3: the normal n, the tangential velocity in the contact plane, the
   // relative spin omega_i - omega_j; out: F_n, the tangential force vector and a torque
   // vector on i (none here). See docs/writing-a-contact-law.md, "Contacts in 3D".
-  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c, double* history,
-                       millsim::sdk::ContactOutput3d& out) noexcept {
+  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c,
+                       double* history_row, millsim::sdk::ContactOutput3d& out) noexcept {
     const double f_max = p.mu * std::max(normal_force(p, c, out), 0.0);
     const double gamma_t = 2.0 * p.zeta * std::sqrt(p.k_t * c.m_eff);
-    millsim::sdk::Vec3 xi = millsim::sdk::Vec3::load(history); // slots 0..2 of the row
+    millsim::sdk::Vec3 xi = millsim::sdk::Vec3::load(history_row); // slots 0..2 of the row
     millsim::sdk::coulomb_spring_dashpot_3d(p.k_t, gamma_t, f_max, c, xi, out);
-    xi.store(history);
+    xi.store(history_row);
   }
 
   // For a head-on impact: contact duration and the largest stable time step, which millsim

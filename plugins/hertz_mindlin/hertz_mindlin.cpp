@@ -153,11 +153,11 @@ struct HertzMindlin {
     return 8.0 * p.g_star * std::sqrt(c.r_eff * delta);
   }
 
-  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history_row,
                     millsim::sdk::ContactOutput& out) noexcept {
     const double k_t = normal_force(p, c, out);
-    double& xi = history[0];
-    double& k_t_old = history[1];
+    double& xi = history_row[0];
+    double& k_t_old = history_row[1];
     if (k_t_old > k_t) {
       // Unloading: xi is kept and the spring force falls with k_t.
       out.work_friction_slip += 0.5 * (k_t_old - k_t) * xi * xi;
@@ -178,12 +178,12 @@ struct HertzMindlin {
     millsim::sdk::rolling_resistance(p.mu_r, c, out);
   }
 
-  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c, double* history,
-                       millsim::sdk::ContactOutput3d& out) noexcept {
+  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c,
+                       double* history_row, millsim::sdk::ContactOutput3d& out) noexcept {
     using millsim::sdk::Vec3;
     const double k_t = normal_force(p, c, out);
-    Vec3 xi = Vec3::load(history);
-    double& k_t_old = history[3];
+    Vec3 xi = Vec3::load(history_row);
+    double& k_t_old = history_row[3];
     const double length = millsim::sdk::norm(xi);
     // Micro-slip as in force(), on the length of xi (the same numbers on an axis).
     if (k_t_old > k_t) {
@@ -201,7 +201,7 @@ struct HertzMindlin {
     } else {
       xi = Vec3{}; // no overlap: the spring is gone (its energy was booked above)
     }
-    xi.store(history);
+    xi.store(history_row);
     millsim::sdk::rolling_resistance_3d(p.mu_r, c, out);
   }
 

@@ -120,23 +120,23 @@ struct LinearSpringDashpot {
     out.work_normal_damping = damping_n * c.overlap_rate * c.dt;
   }
 
-  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history_row,
                     millsim::sdk::ContactOutput& out) noexcept {
     normal_force(p, c, out);
     const double f_max = p.mu * std::max(out.force_normal, 0.0);
     const double gamma_t = 2.0 * p.zeta * std::sqrt(p.k_t * c.m_eff);
-    millsim::sdk::coulomb_spring_dashpot(p.k_t, gamma_t, f_max, c, history[0], out);
+    millsim::sdk::coulomb_spring_dashpot(p.k_t, gamma_t, f_max, c, history_row[0], out);
     millsim::sdk::rolling_resistance(p.mu_r, c, out);
   }
 
-  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c, double* history,
-                       millsim::sdk::ContactOutput3d& out) noexcept {
+  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c,
+                       double* history_row, millsim::sdk::ContactOutput3d& out) noexcept {
     normal_force(p, c, out);
     const double f_max = p.mu * std::max(out.force_normal, 0.0);
     const double gamma_t = 2.0 * p.zeta * std::sqrt(p.k_t * c.m_eff);
-    millsim::sdk::Vec3 xi = millsim::sdk::Vec3::load(history);
+    millsim::sdk::Vec3 xi = millsim::sdk::Vec3::load(history_row);
     millsim::sdk::coulomb_spring_dashpot_3d(p.k_t, gamma_t, f_max, c, xi, out);
-    xi.store(history);
+    xi.store(history_row);
     millsim::sdk::rolling_resistance_3d(p.mu_r, c, out);
   }
 

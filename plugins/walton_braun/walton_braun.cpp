@@ -85,18 +85,19 @@ struct WaltonBraun {
     return {};
   }
 
-  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history_row,
                     millsim::sdk::ContactOutput& out) noexcept {
-    millsim::walton_braun::normal_force(p.k1, p.k2, c.overlap, history[1], out);
-    millsim::sdk::coulomb_spring_dashpot(p.k_t, 0.0, p.mu * out.force_normal, c, history[0], out);
+    millsim::walton_braun::normal_force(p.k1, p.k2, c.overlap, history_row[1], out);
+    millsim::sdk::coulomb_spring_dashpot(p.k_t, 0.0, p.mu * out.force_normal, c,
+                                         history_row[0], out);
   }
 
-  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c, double* history,
-                       millsim::sdk::ContactOutput3d& out) noexcept {
-    millsim::walton_braun::normal_force(p.k1, p.k2, c.overlap, history[3], out);
-    millsim::sdk::Vec3 xi = millsim::sdk::Vec3::load(history);
+  static void force_3d(const Prepared& p, const millsim::sdk::ContactInput3d& c,
+                       double* history_row, millsim::sdk::ContactOutput3d& out) noexcept {
+    millsim::walton_braun::normal_force(p.k1, p.k2, c.overlap, history_row[3], out);
+    millsim::sdk::Vec3 xi = millsim::sdk::Vec3::load(history_row);
     millsim::sdk::coulomb_spring_dashpot_3d(p.k_t, 0.0, p.mu * out.force_normal, c, xi, out);
-    xi.store(history);
+    xi.store(history_row);
   }
 
   static void time_scales(const Prepared& p, double m_eff, double m_eff_tangential, double, double,

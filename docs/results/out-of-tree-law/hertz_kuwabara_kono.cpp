@@ -55,7 +55,7 @@ struct HertzKuwabaraKono {
     return {};
   }
 
-  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history,
+  static void force(const Prepared& p, const millsim::sdk::ContactInput& c, double* history_row,
                     millsim::sdk::ContactOutput& out) noexcept {
     const double root = std::sqrt(std::max(c.overlap, 0.0));
     const double spring = p.k_n * c.overlap * root;
@@ -64,7 +64,7 @@ struct HertzKuwabaraKono {
     // Work of the normal force beyond the elastic spring's: the dashpot's, or, when the
     // clamp holds F_n at zero while unloading, the spring energy that is not given back.
     out.work_normal_damping = (f_n - spring) * c.overlap_rate * c.dt;
-    millsim::sdk::coulomb_spring_dashpot(p.k_t, 0.0, p.mu * f_n, c, history[0], out);
+    millsim::sdk::coulomb_spring_dashpot(p.k_t, 0.0, p.mu * f_n, c, history_row[0], out);
   }
 
   // Head-on impact at impact_velocity v. The elastic Hertz impact has the largest overlap

@@ -7,7 +7,7 @@
 //                                                      // then define history_count = 0)
 //   struct Prepared { double ...; };                   // constants of one material pair
 //   static std::string prepare(const double* values, Prepared&);   // "" or an error
-//   static void force(const Prepared&, const millsim::sdk::ContactInput&, double* history,
+//   static void force(const Prepared&, const millsim::sdk::ContactInput&, double* history_row,
 //                     millsim::sdk::ContactOutput&) noexcept;
 //   static void time_scales(const Prepared&, double m_eff, double m_eff_tangential,
 //                           double r_eff, double impact_velocity,
@@ -20,7 +20,7 @@
 //                                                          // as its entries: 1 double for
 //                                                          // SCALAR, 3 for TANGENT_VECTOR
 //   static void force_3d(const Prepared&, const millsim::sdk::ContactInput3d&,
-//                        double* history, millsim::sdk::ContactOutput3d&) noexcept;
+//                        double* history_row, millsim::sdk::ContactOutput3d&) noexcept;
 // and the manifest then offers contact_law_3d (params, prepare() and time_scales() shared);
 // without force_3d it is null and a 3D scene refuses the law. The host has turned every
 // TANGENT_VECTOR slot into the current contact plane before force_3d sees it.
