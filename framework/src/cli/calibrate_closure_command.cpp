@@ -1,5 +1,6 @@
 #include "cli/calibrate_closure_command.hpp"
 
+#include "cli/design_options.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/number_checks.hpp"
 #include "cli/sweep_jobs.hpp"
@@ -52,17 +53,10 @@ CLI::App* add_calibrate_closure_command(CLI::App& calibrate, CalibrateClosureOpt
                   "contact.rolling_friction=0.05");
   cmd->add_option("--set", o.overrides,
                   "override a scene key in both models, e.g. run.revolutions=3");
-  cmd->add_option("-n,--samples", o.samples, "slice runs per scene (design points)")
-      ->check(CLI::Range(5, 10000))
-      ->capture_default_str();
-  cmd->add_option("-j,--jobs", o.jobs, "threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", o.seed, "seed of the design")
-      ->check(CLI::Range(uint64_t{0}, uint64_t{1} << 53))
-      ->capture_default_str();
-  cmd->add_option("-o,--output", o.output,
-                  "directory for closure.json, calibrated.toml, <scene>/reference, <scene>/slice")
-      ->capture_default_str();
+  add_design_options(cmd, o,
+                     {"slice runs per scene (design points)", 5, 10000, "seed of the design",
+                      "directory for closure.json, calibrated.toml, <scene>/reference, "
+                      "<scene>/slice"});
   return cmd;
 }
 

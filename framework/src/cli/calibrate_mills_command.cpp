@@ -1,5 +1,6 @@
 #include "cli/calibrate_mills_command.hpp"
 
+#include "cli/design_options.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/sweep_jobs.hpp"
 #include "cli/sweep_progress.hpp"
@@ -44,17 +45,9 @@ CLI::App* add_calibrate_mills_command(CLI::App& calibrate, CalibrateMillsOptions
   cmd->add_option("--parameter", o.parameters,
                   "KEY=LO,HI: a scene key to fit and its bounds (repeat for up to three)")
       ->required();
-  cmd->add_option("-n,--samples", o.samples, "design points per mill (runs)")
-      ->check(CLI::Range(12, 10000))
-      ->capture_default_str();
-  cmd->add_option("-j,--jobs", o.jobs, "threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", o.seed, "seed of the design")
-      ->check(CLI::Range(uint64_t{0}, uint64_t{1} << 53))
-      ->capture_default_str();
-  cmd->add_option("-o,--output", o.output,
-                  "directory for calibration.json, calibrated.toml, uncertain.toml, <mill>/")
-      ->capture_default_str();
+  add_design_options(cmd, o,
+                     {"design points per mill (runs)", 12, 10000, "seed of the design",
+                      "directory for calibration.json, calibrated.toml, uncertain.toml, <mill>/"});
   return cmd;
 }
 

@@ -1,5 +1,6 @@
 #include "cli/predict_command.hpp"
 
+#include "cli/design_options.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/sweep_jobs.hpp"
 #include "cli/sweep_progress.hpp"
@@ -17,17 +18,10 @@ CLI::App* add_predict_command(CLI::App& app, PredictOptions& o) {
       "predict", "power with a band over the scene's [uncertain] inputs (Latin hypercube)");
   cmd->add_option("scene", o.scene, "scene file (TOML) with an [uncertain] table")->required();
   cmd->add_option("--set", o.overrides, "override a scene key, e.g. charge.filling=0.5");
-  cmd->add_option("-n,--samples", o.samples, "samples of the design (runs)")
-      ->check(CLI::Range(8, 100000))
-      ->capture_default_str();
-  cmd->add_option("-j,--jobs", o.jobs, "threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", o.seed, "seed of the design; sample p runs with run.seed = seed + p")
-      ->check(CLI::Range(uint64_t{0}, uint64_t{1} << 53))
-      ->capture_default_str();
-  cmd->add_option("-o,--output", o.output,
-                  "directory for prediction.json, samples.csv, plots, results.csv, cases/")
-      ->capture_default_str();
+  add_design_options(cmd, o,
+                     {"samples of the design (runs)", 8, 100000,
+                      "seed of the design; sample p runs with run.seed = seed + p",
+                      "directory for prediction.json, samples.csv, plots, results.csv, cases/"});
   return cmd;
 }
 

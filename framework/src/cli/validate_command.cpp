@@ -1,5 +1,6 @@
 #include "cli/validate_command.hpp"
 
+#include "cli/design_options.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/sweep_jobs.hpp"
 #include "cli/sweep_progress.hpp"
@@ -46,16 +47,9 @@ CLI::App* add_validate_command(CLI::App& app, ValidateOptions& o) {
   auto* cmd = app.add_subcommand(
       "validate", "predict every scene of a folder and compare with its [validation] power");
   cmd->add_option("dir", o.dir, "folder of scene files (*.toml)")->required();
-  cmd->add_option("-n,--samples", o.samples, "samples per scene (runs)")
-      ->check(CLI::Range(8, 100000))
-      ->capture_default_str();
-  cmd->add_option("-j,--jobs", o.jobs, "threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", o.seed, "seed of each scene's design")
-      ->check(CLI::Range(uint64_t{0}, uint64_t{1} << 53))
-      ->capture_default_str();
-  cmd->add_option("-o,--output", o.output, "directory for validation.csv, parity.png, <scene>/")
-      ->capture_default_str();
+  add_design_options(cmd, o,
+                     {"samples per scene (runs)", 8, 100000, "seed of each scene's design",
+                      "directory for validation.csv, parity.png, <scene>/"});
   return cmd;
 }
 

@@ -46,12 +46,15 @@ std::string results_row(const StudyCase& c, const CaseOutcome& o, bool gross_col
                      number(o.power_kw), number(o.power_kw_ci95), number(o.power_torque_kw),
                      number(o.estimate_gap), o.balls, exact_number_text(e.bond_w / 1000.0),
                      exact_number_text(e.torque_arm_w / 1000.0));
-  if (gross_columns) {
-    const auto g = gross_power(c.scene, o.power_kw);
-    out += fmt::format(",{},{}", g ? number(g->gross_kw) : std::string(),
-                       g ? number(gross_interval_kw(*g, o.power_kw_ci95)) : std::string());
-  }
+  if (gross_columns) out += gross_fields(c, o);
   return out + fmt::format(",{}\n", exact_number_text(o.wall_s));
+}
+
+std::string gross_fields(const StudyCase& c, const CaseOutcome& o) {
+  const auto g = gross_power(c.scene, o.power_kw);
+  if (!g || !o.ok) return ",,";
+  return fmt::format(",{},{}", exact_number_text(g->gross_kw),
+                     exact_number_text(gross_interval_kw(*g, o.power_kw_ci95)));
 }
 
 } // namespace millsim

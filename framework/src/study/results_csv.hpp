@@ -21,6 +21,10 @@ bool has_gross_columns(const std::vector<StudyCase>& cases);
 std::string results_header(const StudySpec& study, bool gross_columns);
 std::string results_row(const StudyCase& c, const CaseOutcome& o, bool gross_columns);
 
+// The gross_kw and gross_kw_ci95 fields of a case's row, each with its leading comma; empty
+// fields for a case without a no-load model or one that did not finish.
+std::string gross_fields(const StudyCase& c, const CaseOutcome& o);
+
 // A CSV field (RFC 4180): quoted when it holds a comma, a quote or a newline, quotes doubled.
 std::string csv_field(const std::string& s);
 

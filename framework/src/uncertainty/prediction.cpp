@@ -211,11 +211,7 @@ void write_prediction(const std::filesystem::path& dir, const PredictionDesign& 
     csv += fmt::format(",{},{},{},{},{},{}", cases[c].seed, outcomes[c].ok ? "ok" : "unstable",
                        number(outcomes[c].power_kw), number(outcomes[c].power_kw_ci95),
                        exact_number_text(e.bond_w / 1000.0), exact_number_text(e.torque_arm_w / 1000.0));
-    if (p.gross_kw) {
-      const auto g = gross_power(cases[c].scene, outcomes[c].power_kw);
-      csv += fmt::format(",{},{}", g ? number(g->gross_kw) : std::string(),
-                         g ? number(gross_interval_kw(*g, outcomes[c].power_kw_ci95)) : std::string());
-    }
+    if (p.gross_kw) csv += gross_fields(cases[c], outcomes[c]);
     csv += "\n";
   }
   write_file_atomically(dir / "samples.csv", csv);
