@@ -109,7 +109,8 @@ void write_closure(const std::filesystem::path& dir, const std::vector<ClosureSc
                                 {"bounds", toml::array{fit.parameter.lo, fit.parameter.hi}}}},
       {"design", values},
       {"scenes", scene_rows},
-      {"shape", "not compared: power only (no 3D charge-shape figure yet)"},
+      {"shape", "not part of the fit: power only (with output.charge_profile = true both models "
+                "write the toe and shoulder angles to compare)"},
       {"method",
        "the reference model's net power per scene as the measurement (sd: its 95 % half-width / "
        "1.96); the slice run at each design value; per scene a quadratic response surface in "
