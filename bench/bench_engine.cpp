@@ -82,7 +82,8 @@ std::unique_ptr<millsim::ContactObserver> make_observer(With with, const millsim
         e.liner()->outer_radius(), defaults.profile_cell, defaults.profile_every, 0);
   case With::vtk: // a frame every 0.1 s of simulated time, into a scratch directory
     return std::make_unique<millsim::observe::VtkSeries>(
-        std::filesystem::temp_directory_path() / "millsim_bench_vtk", 0.1, e.liner()->primitives());
+        std::filesystem::temp_directory_path() / "millsim_bench_vtk", 0.1, e.liner()->primitives(),
+        e.liner()->outer_radius());
   }
   return nullptr;
 }

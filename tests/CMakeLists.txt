@@ -61,6 +61,7 @@ add_executable(millsim_tests
   test_slab_run.cpp
   test_slab_checkpoint.cpp
   test_slab_vtk.cpp
+  test_mill_vtk.cpp
   test_slab_pictures.cpp
 )
 target_link_libraries(millsim_tests PRIVATE millsim_uncertainty millsim_study millsim_run millsim_output millsim_observe
@@ -98,6 +99,10 @@ add_test(NAME observers.vtk_files_open_in_vtk_3d
          COMMAND ${MILLSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_output_3d.py $<TARGET_FILE:millsim>
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/small_slab.toml ${CMAKE_CURRENT_BINARY_DIR}/vtk_check_3d)
 set_tests_properties(observers.vtk_files_open_in_vtk_3d PROPERTIES TIMEOUT 300)
+add_test(NAME observers.vtk_files_open_in_vtk_mill_3d
+         COMMAND ${MILLSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_output_3d.py $<TARGET_FILE:millsim>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/small_mill_3d.toml ${CMAKE_CURRENT_BINARY_DIR}/vtk_check_mill_3d)
+set_tests_properties(observers.vtk_files_open_in_vtk_mill_3d PROPERTIES TIMEOUT 300)
 
 # The rooms of docs/architecture.md against the targets' links and the sources' #include lines.
 add_test(NAME architecture.rooms

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 namespace millsim::test {
 
@@ -45,6 +46,20 @@ inline std::filesystem::path fresh_test_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("millsim_test_" + name);
   std::filesystem::remove_all(dir);
   return dir;
+}
+
+// The cells of every line of CSV text, split at each comma (no quoting), comment lines too.
+inline std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> cells;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');)
+      cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
 }
 
 // The number after `"key" :` in JSON text: the first such key, or the last (`last`), for

@@ -15,27 +15,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    std::vector<std::string> cells;
-    std::istringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');)
-      cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 TEST(Convergence, MillTableAgainstTheFinestLongestRun) {
   const fs::path dir = fresh_test_dir("convergence");
   const std::string quick = " --set run.revolutions=4 --set run.settle_revolutions=1";
   const CliResult r = run_millsim("convergence " + small_mill_scene + quick +
                                   " --dt-factors 40,2,1 -o " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("skipped: at or above the critical step"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("skipped: at or above the critical step"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::file_size(dir / "convergence.png") > 0);
 
   const auto all_rows = csv_rows(read_text(dir / "convergence.csv"));

@@ -188,6 +188,66 @@ TEST(Observers3d, HandBuiltContactsLandInTheirBins) {
   EXPECT_EQ(other_rings, 0.0);
 }
 
+// End wall contacts by angle in the mill frame, which turns with the shell: eight sectors of
+// 45 degrees (bin length 2 pi 0.1 / 8 at the 0.1 m shell). At mill angle 40.1 degrees
+// (0.7 rad) a contact on wall 0 at lab angle 100 degrees is at 59.9 in the mill frame
+// (sector 1), one on wall 1 at lab angle 20 degrees at -20.1, i.e. 339.9 (sector 7); half a
+// turn later the lab point at 100 degrees is at 239.9 (sector 5) of wall 0.
+TEST(Observers3d, EndWallContactsLandInTheirSectorOfTheTurningFrame) {
+  observe::EndWallWear ends(0.1, 0, 2.0 * pi * 0.1 / 8.0);
+  Balls3d balls(2);
+  ContactBatch3dBuffer none, batch;
+  const auto at = [](double degrees) {
+    const double a = degrees * pi / 180.0;
+    return std::array<double, 2>{0.05 * std::cos(a), 0.05 * std::sin(a)};
+  };
+  const double angles[2] = {0.7, 0.7 + pi};
+  for (int k = 0; k < 2; ++k) {
+    std::vector<EndWallContact3d> contacts{{0, 0, at(100)[0], at(100)[1]}};
+    if (k == 0) contacts.push_back({1, 1, at(20)[0], at(20)[1]});
+    batch.resize(contacts.size());
+    for (size_t c = 0; c < contacts.size(); ++c) {
+      batch.work_normal_damping[c] = (k == 0 ? 1e-3 : 4e-3) * static_cast<double>(c + 1);
+      batch.work_tangential_damping[c] = 1e-4;
+      batch.work_friction_slip[c] = 2e-4;
+    }
+    ends.observe(StepContacts3d{static_cast<uint64_t>(k + 1),
+                                (k + 1) * dt,
+                                dt,
+                                angles[k],
+                                0.0,
+                                0.1,
+                                0.07,
+                                balls,
+                                {},
+                                none,
+                                {},
+                                none,
+                                contacts,
+                                batch});
+  }
+  const observe::EndWallWearResult r = ends.result();
+  EXPECT_EQ(r.radius, 0.1);
+  ASSERT_EQ(r.sectors.size(), 16u);
+  for (size_t b = 0; b < 16; ++b) {
+    EXPECT_EQ(r.sectors[b].wall, b < 8 ? 0 : 1);
+    EXPECT_NEAR(r.sectors[b].theta0, static_cast<double>(b % 8) * pi / 4.0, 1e-12);
+    EXPECT_NEAR(r.sectors[b].theta1, static_cast<double>(b % 8 + 1) * pi / 4.0, 1e-12);
+    EXPECT_NEAR(r.sectors[b].area(0.1), pi * 0.01 / 8.0, 1e-15);
+  }
+  const double want_normal[16] = {0, 1e-3, 0, 0, 0, 4e-3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2e-3};
+  const double want_shear[16] = {0, 3e-4, 0, 0, 0, 3e-4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3e-4};
+  for (size_t b = 0; b < 16; ++b) {
+    EXPECT_NEAR(r.sectors[b].normal, want_normal[b], 1e-15) << b;
+    EXPECT_NEAR(r.sectors[b].shear, want_shear[b], 1e-15) << b;
+  }
+  // The rings (one of 0.1 m: round(0.1 / 0.0785)) hold the same energy, wall by wall.
+  ASSERT_EQ(r.bins.size(), 2u);
+  EXPECT_NEAR(r.bins[0].normal, 5e-3, 1e-15);
+  EXPECT_NEAR(r.bins[1].normal, 2e-3, 1e-15);
+  EXPECT_NEAR(r.bins[0].shear, 6e-4, 1e-15);
+}
+
 // The 3D hook with every contact at one axial position is the 2D hook: same bins, bit for bit.
 TEST(Observers3d, SameContactsGiveThe2dObserversResults) {
   HandBuilt h;
@@ -329,14 +389,22 @@ TEST(Observers3d, WholeMillSpectraAndWearMapsSumToTheLedger) {
       in_window(ball_lifter, tangential_damping) + in_window(ball_lifter, friction_slip);
   EXPECT_NEAR(normal, liner_normal, 1e-9 * liner_normal);
   EXPECT_NEAR(shear, liner_shear, 1e-9 * liner_shear + 1e-300);
-  double end_normal = 0.0, end_shear = 0.0;
-  for (const observe::EndWallBin& b : ends.result().bins)
-    end_normal += b.normal, end_shear += b.shear;
-  EXPECT_NEAR(end_normal, in_window(ball_end_wall, normal_damping), 1e-9 * end_normal);
-  EXPECT_NEAR(end_shear,
-              in_window(ball_end_wall, tangential_damping) +
-                  in_window(ball_end_wall, friction_slip),
-              1e-9 * end_shear + 1e-300);
+  // The end walls' rings and their sectors by angle: two partitions of the same energy.
+  const observe::EndWallWearResult e = ends.result();
+  double ring_normal = 0.0, ring_shear = 0.0, sector_normal = 0.0, sector_shear = 0.0;
+  for (const observe::EndWallBin& b : e.bins)
+    ring_normal += b.normal, ring_shear += b.shear;
+  for (const observe::EndWallSector& b : e.sectors)
+    sector_normal += b.normal, sector_shear += b.shear;
+  EXPECT_EQ(e.sectors.size(), 2u * 80u); // 2 pi 0.127 / 0.01, rounded, per wall
+  const double end_normal = in_window(ball_end_wall, normal_damping);
+  const double end_shear =
+      in_window(ball_end_wall, tangential_damping) + in_window(ball_end_wall, friction_slip);
+  EXPECT_GT(end_normal, 0.0);
+  for (const double got : {ring_normal, sector_normal})
+    EXPECT_NEAR(got, end_normal, 1e-9 * end_normal);
+  for (const double got : {ring_shear, sector_shear})
+    EXPECT_NEAR(got, end_shear, 1e-9 * end_shear + 1e-300);
 }
 
 // `millsim run` of both 3D models with every observer on (a 0.15 m mill, a shorter settle:
@@ -360,6 +428,21 @@ TEST(Observers3dRun, BothModelsWriteTheObserversFilesScaledAsThePower) {
       EXPECT_TRUE(fs::exists(dir / f)) << kind << " " << f;
     EXPECT_EQ(fs::exists(dir / "end_wall_wear.csv"), mill) << kind;
     EXPECT_EQ(fs::exists(dir / "end_wall_wear.png"), mill) << kind;
+    EXPECT_EQ(fs::exists(dir / "end_wall_wear_by_angle.csv"), mill) << kind;
+    if (mill) { // by angle and by radius: the same power, wall by wall
+      const auto power = [&](const char* file, int wall) {
+        double sum = 0.0;
+        for (const auto& row : test::csv_rows(test::read_text(dir / file)))
+          if (row.size() == 6 && row[0] == std::to_string(wall))
+            sum += std::stod(row[3]) + std::stod(row[4]);
+        return sum;
+      };
+      for (int wall = 0; wall < 2; ++wall) {
+        const double radial = power("end_wall_wear.csv", wall);
+        EXPECT_GT(radial, 0.0) << wall;
+        EXPECT_NEAR(power("end_wall_wear_by_angle.csv", wall), radial, 1e-6 * radial) << wall;
+      }
+    }
     const std::string spectra = test::read_text(dir / "impact_spectra.csv");
     EXPECT_NE(spectra.find(mill ? "full mill (not scaled: the whole mill)" : "full mill (slab x "),
               std::string::npos)

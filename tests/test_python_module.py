@@ -249,6 +249,10 @@ class StatesAndObservers(unittest.TestCase):
     def test_a_run_without_observers_has_none(self):
         self.assertEqual(self.whole.observers, {})
 
+    def test_a_2d_wear_map_has_no_end_walls(self):
+        self.assertEqual(set(self.observed.observers),
+                         {"impact_spectra", "wear_map", "charge_profile"})
+
     def test_revolutions_frame_is_the_table_or_says_what_is_missing(self):
         try:
             import pandas  # noqa: F401
@@ -258,6 +262,34 @@ class StatesAndObservers(unittest.TestCase):
             return
         frame = self.whole.revolutions_frame()
         self.assertEqual(list(frame.columns), list(self.whole.revolutions.dtype.names))
+
+
+class WholeMillEndWalls(unittest.TestCase):
+    """A whole mill's wear map comes with its end walls' files, by radius and by angle, each
+    loaded as an array (a 2D run's has neither: StatesAndObservers)."""
+
+    def test_end_wall_wear_by_radius_and_by_angle_hold_the_same_power(self):
+        scene = millsim.Scene.from_file(SOURCE / "tests" / "scenes" / "small_mill_3d.toml")
+        for key, value in (("output.wear_map", True), ("mill.diameter", 0.15),
+                           ("charge.filling", 0.2), ("run.settle_time", 0.15)):
+            scene.set(key, value)
+        out = fresh("py_mill_3d_end_walls")
+        observers = millsim.run(scene, output=out).observers
+        self.assertEqual(set(observers), {"wear_map", "end_wall_wear", "end_wall_wear_by_angle"})
+        rings, sectors = observers["end_wall_wear"], observers["end_wall_wear_by_angle"]
+        self.assertIn("r1_m", rings.dtype.names)
+        self.assertIn("theta1_deg", sectors.dtype.names)
+        self.assertAlmostEqual(sectors["theta1_deg"].max(), 360.0, delta=1e-9)
+        for wall in (0, 1):
+            radial = (rings["normal_w"] + rings["shear_w"])[rings["wall"] == wall].sum()
+            angular = (sectors["normal_w"] + sectors["shear_w"])[sectors["wall"] == wall].sum()
+            self.assertGreater(radial, 0.0)
+            self.assertAlmostEqual(angular, radial, delta=1e-6 * radial)
+        # the array is the file, read here independently
+        with open(out / "end_wall_wear_by_angle.csv", newline="") as f:
+            rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+        self.assertEqual(len(rows), len(sectors))
+        self.assertEqual([float(r["normal_w"]) for r in rows], list(sectors["normal_w"]))
 
 
 if __name__ == "__main__":

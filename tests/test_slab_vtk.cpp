@@ -4,30 +4,16 @@
 #include "observe/vtk_series.hpp"
 #include "scene/scene_reader.hpp"
 #include "setup/mill_setup.hpp"
+#include "vtk_test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace millsim::test {
 namespace {
-
-// The numbers of the DataArray whose tag holds `marker` (Name="..."), or of the first one
-// inside the element `marker` (<Points>).
-std::vector<double> data_array(const std::string& vtp, const std::string& marker) {
-  size_t at = vtp.find(marker);
-  if (at == std::string::npos) return {};
-  if (marker.front() == '<') at = vtp.find("<DataArray", at); // an element: its first array
-  const size_t begin = vtp.find('>', at) + 1;
-  std::istringstream in(vtp.substr(begin, vtp.find("</DataArray>", begin) - begin));
-  std::vector<double> out;
-  for (double v; in >> v;)
-    out.push_back(v);
-  return out;
-}
 
 void expect_written(const std::vector<double>& got, size_t k, double want, const char* what) {
   ASSERT_LT(k, got.size()) << what;

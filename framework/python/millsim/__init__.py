@@ -68,6 +68,10 @@ def _revolution_table(columns, table):
 # The observers' files (README, Observers) by the name of the scene's output key.
 _OBSERVER_FILES = {"impact_spectra": "impact_spectra.csv", "wear_map": "wear_map.csv",
                    "charge_profile": "charge_occupancy.csv"}
+# Files an observer writes for some models only (the wear map a whole mill's end walls, by
+# radius and by angle), under their own names, loaded when the run wrote them.
+_OPTIONAL_FILES = {"wear_map": {"end_wall_wear": "end_wall_wear.csv",
+                                "end_wall_wear_by_angle": "end_wall_wear_by_angle.csv"}}
 
 
 class RunResult:
@@ -77,7 +81,8 @@ class RunResult:
     column names and units; `revolutions_frame()` as a pandas DataFrame), `state` the charge
     at the end (BallState; None for a slab_3d run), `states` the charge at the state_times
     asked for, `observers` the files of the observers the scene switches on (impact_spectra,
-    wear_map, charge_profile), each as a structured array with its CSV's columns; their
+    wear_map, charge_profile; for a mill_3d run's wear map also end_wall_wear and
+    end_wall_wear_by_angle), each as a structured array with its CSV's columns; their
     figures are in summary["observers"]."""
 
     def __init__(self, raw, observers):
@@ -133,6 +138,10 @@ def run(scene, output=None, progress=None, resume=False, checkpoint_every=1, sta
                             [float(t) for t in state_times])
         observers = {name: _csv_table(_os.path.join(directory, _OBSERVER_FILES[name]))
                      for name in observed}
+        for name in observed:
+            for extra, file in _OPTIONAL_FILES.get(name, {}).items():
+                if _os.path.exists(_os.path.join(directory, file)):
+                    observers[extra] = _csv_table(_os.path.join(directory, file))
     return RunResult(raw, observers)
 
 

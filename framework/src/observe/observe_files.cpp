@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <numbers>
 #include <string>
 
 namespace millsim::observe {
@@ -50,17 +51,46 @@ std::string wear_csv(const WearResult& r, double scale, const std::string& scali
   return s;
 }
 
+namespace {
+
+// The end wall files' second header line and one row: the bin's two edges as given, its
+// powers [W] and intensity [W/m^2] over `area` [m^2].
+constexpr const char* end_wall_modes =
+    "# normal: normal damping; shear: tangential damping and friction slip (sliding)\n";
+
+std::string end_wall_row(int wall, double a, double b, double normal, double shear, double k,
+                         double area) {
+  return fmt::format("{},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g}\n", wall, a, b, normal * k, shear * k,
+                     (normal + shear) * k / area);
+}
+
+} // namespace
+
 std::string end_wall_wear_csv(const EndWallWearResult& r) {
   std::string s = fmt::format(
       "# end wall wear map over a {:.6g} s window, whole mill (not scaled); rings of the "
-      "contact point's radius from the axis, wall 0 at z = 0, wall 1 at z = length\n"
-      "# normal: normal damping; shear: tangential damping and friction slip (sliding)\n"
-      "wall,r0_m,r1_m,normal_w,shear_w,intensity_w_per_m2\n",
+      "contact point's radius from the axis, wall 0 at z = 0, wall 1 at z = length\n",
       r.window_s);
+  s.append(end_wall_modes).append("wall,r0_m,r1_m,normal_w,shear_w,intensity_w_per_m2\n");
   const double k = 1.0 / r.window_s;
   for (const EndWallBin& b : r.bins)
-    s += fmt::format("{},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g}\n", b.wall, b.r0, b.r1, b.normal * k,
-                     b.shear * k, (b.normal + b.shear) * k / b.area());
+    s += end_wall_row(b.wall, b.r0, b.r1, b.normal, b.shear, k, b.area());
+  return s;
+}
+
+std::string end_wall_wear_by_angle_csv(const EndWallWearResult& r) {
+  std::string s = fmt::format(
+      "# end wall wear by angle over a {:.6g} s window, whole mill (not scaled); sectors of the "
+      "contact point's angle in the mill frame (turning with the shell, the liner outline's "
+      "frame), counter-clockwise from its +x axis, each from the axis out to the shell radius "
+      "{:.6g} m; wall 0 at z = 0, wall 1 at z = length\n",
+      r.window_s, r.radius);
+  s.append(end_wall_modes)
+      .append("wall,theta0_deg,theta1_deg,normal_w,shear_w,intensity_w_per_m2\n");
+  const double k = 1.0 / r.window_s, degrees = 180.0 / std::numbers::pi;
+  for (const EndWallSector& b : r.sectors)
+    s += end_wall_row(b.wall, b.theta0 * degrees, b.theta1 * degrees, b.normal, b.shear, k,
+                      b.area(r.radius));
   return s;
 }
 

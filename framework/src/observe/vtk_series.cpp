@@ -29,6 +29,68 @@ void add_points(const millsim_primitive& p, std::vector<std::array<double, 2>>& 
     out.push_back(point_at(p, static_cast<double>(k) / pieces));
 }
 
+// The outline's points in order (add_points()) and the surface of the piece each starts.
+std::pair<std::vector<std::array<double, 2>>, std::vector<int>>
+outline_points(const std::vector<millsim_primitive>& outline) {
+  std::vector<std::array<double, 2>> points;
+  std::vector<int> surface_of_point;
+  for (const auto& p : outline) {
+    add_points(p, points);
+    surface_of_point.resize(points.size(), p.surface);
+  }
+  return {points, surface_of_point};
+}
+
+// The outline turned by `mill_angle` and extruded from z = 0 to z = length, one quad a piece;
+// with `disc_radius` > 0 also the end walls, discs of that radius at z = 0 and z = length, one
+// polygon each (the circle's points in pieces of 2 degrees, turned with the mill).
+std::string extruded_vtp(const std::vector<millsim_primitive>& outline, double mill_angle,
+                         double length, double disc_radius) {
+  auto [points, surface_of_point] = outline_points(outline);
+  const size_t n = points.size();
+  const size_t m = disc_radius > 0.0 ? 180 : 0; // points of a disc's circle
+  for (size_t k = 0; k < m; ++k) {
+    const double a = two_pi * static_cast<double>(k) / static_cast<double>(m);
+    points.push_back({disc_radius * std::cos(a), disc_radius * std::sin(a)});
+  }
+  const double c = std::cos(mill_angle), s_ = std::sin(mill_angle);
+  const size_t polys = n + (m > 0 ? 2 : 0);
+  // Points 0 .. n-1 at z = 0, n .. 2n-1 the same at z = length (quad k joins piece k of both
+  // faces, closing the loop); then the disc at z = 0 (2n .. 2n+m-1) and at z = length.
+  std::string s = header();
+  s += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfPolys=\"{}\">\n", 2 * (n + m), polys);
+  s += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const auto& [first, count] : {std::pair{size_t{0}, n}, std::pair{n, m}})
+    for (const double z : {0.0, length})
+      for (size_t k = first; k < first + count; ++k)
+        s += fmt::format("{:.9g} {:.9g} {:.9g}\n", c * points[k][0] - s_ * points[k][1],
+                         s_ * points[k][0] + c * points[k][1], z);
+  s += "</DataArray>\n</Points>\n<CellData Scalars=\"surface\">\n"
+       "<DataArray type=\"Int32\" Name=\"surface\" format=\"ascii\">\n";
+  for (size_t k = 0; k < n; ++k)
+    s += fmt::format("{}\n", surface_of_point[k]);
+  for (size_t wall = 0; wall < polys - n; ++wall)
+    s += fmt::format("{}\n", end_wall_surface);
+  s += "</DataArray>\n</CellData>\n<Polys>\n"
+       "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (size_t k = 0; k < n; ++k) {
+    const size_t next = (k + 1) % n;
+    s += fmt::format("{} {} {} {}\n", k, next, n + next, n + k);
+  }
+  for (size_t wall = 0; wall < polys - n; ++wall) {
+    for (size_t k = 0; k < m; ++k)
+      s += fmt::format("{}{}", k == 0 ? "" : " ", 2 * n + wall * m + k);
+    s += "\n";
+  }
+  s += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (size_t k = 0; k < n; ++k)
+    s += fmt::format("{}\n", 4 * (k + 1));
+  for (size_t wall = 0; wall < polys - n; ++wall)
+    s += fmt::format("{}\n", 4 * n + (wall + 1) * m);
+  s += "</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  return s;
+}
+
 } // namespace
 
 std::string balls_vtp(const Balls& b) {
@@ -62,12 +124,7 @@ std::string balls_vtp(const Balls& b) {
 }
 
 std::string liner_vtp(const std::vector<millsim_primitive>& outline, double mill_angle) {
-  std::vector<std::array<double, 2>> points;
-  std::vector<int> surface_of_point;
-  for (const auto& p : outline) {
-    add_points(p, points);
-    surface_of_point.resize(points.size(), p.surface);
-  }
+  const auto [points, surface_of_point] = outline_points(outline);
   const double c = std::cos(mill_angle), s_ = std::sin(mill_angle);
   const size_t n = points.size();
   // One line cell per piece between consecutive points, closing the loop.
@@ -96,9 +153,10 @@ std::string balls_vtp(const Balls3d& b, double period) {
   std::string s = header();
   s += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\">\n", n, n);
   s += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (long k = 0; k < n; ++k) // the engine wraps z only now and then: wrapped here for viewing
+  // A slab's engine wraps z only now and then: wrapped here for viewing; a whole mill's is not.
+  for (long k = 0; k < n; ++k)
     s += fmt::format("{:.9g} {:.9g} {:.9g}\n", b.x[k], b.y[k],
-                     b.z[k] - period * std::floor(b.z[k] / period));
+                     period > 0.0 ? b.z[k] - period * std::floor(b.z[k] / period) : b.z[k]);
   s += "</DataArray>\n</Points>\n<PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
   s += "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
   for (long k = 0; k < n; ++k)
@@ -124,42 +182,18 @@ std::string balls_vtp(const Balls3d& b, double period) {
 
 std::string liner_vtp(const std::vector<millsim_primitive>& outline, double mill_angle,
                       double period) {
-  std::vector<std::array<double, 2>> points;
-  std::vector<int> surface_of_point;
-  for (const auto& p : outline) {
-    add_points(p, points);
-    surface_of_point.resize(points.size(), p.surface);
-  }
-  const double c = std::cos(mill_angle), s_ = std::sin(mill_angle);
-  const size_t n = points.size();
-  // Points 0 .. n-1 at z = 0, n .. 2n-1 the same at z = period; quad k joins piece k of
-  // both faces, closing the loop.
-  std::string s = header();
-  s += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfPolys=\"{}\">\n", 2 * n, n);
-  s += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const double z : {0.0, period})
-    for (const auto& [x, y] : points)
-      s += fmt::format("{:.9g} {:.9g} {:.9g}\n", c * x - s_ * y, s_ * x + c * y, z);
-  s += "</DataArray>\n</Points>\n<CellData Scalars=\"surface\">\n"
-       "<DataArray type=\"Int32\" Name=\"surface\" format=\"ascii\">\n";
-  for (size_t k = 0; k < n; ++k)
-    s += fmt::format("{}\n", surface_of_point[k]);
-  s += "</DataArray>\n</CellData>\n<Polys>\n"
-       "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (size_t k = 0; k < n; ++k) {
-    const size_t next = (k + 1) % n;
-    s += fmt::format("{} {} {} {}\n", k, next, n + next, n + k);
-  }
-  s += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (size_t k = 0; k < n; ++k)
-    s += fmt::format("{}\n", 4 * (k + 1));
-  s += "</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
-  return s;
+  return extruded_vtp(outline, mill_angle, period, 0.0);
+}
+
+std::string mill_liner_vtp(const std::vector<millsim_primitive>& outline, double mill_angle,
+                           double length, double radius) {
+  return extruded_vtp(outline, mill_angle, length, radius);
 }
 
 VtkSeries::VtkSeries(std::filesystem::path dir, double every,
-                     std::vector<millsim_primitive> outline)
-    : dir_(std::move(dir) / "vtk"), every_(every), outline_(std::move(outline)) {
+                     std::vector<millsim_primitive> outline, double shell_radius)
+    : dir_(std::move(dir) / "vtk"), every_(every), outline_(std::move(outline)),
+      shell_radius_(shell_radius) {
   std::filesystem::create_directories(dir_);
 }
 
@@ -186,7 +220,12 @@ void VtkSeries::observe(const StepContacts& step) {
 }
 
 void VtkSeries::observe(const StepContacts3d& step) {
-  if (const long frame = due(step.time, step.dt); frame >= 0)
+  const long frame = due(step.time, step.dt);
+  if (frame < 0) return;
+  if (step.length > 0.0) // a whole mill: not periodic, closed by its end walls
+    write_frame(frame, step.time, balls_vtp(step.balls, 0.0),
+                mill_liner_vtp(outline_, step.mill_angle, step.length, shell_radius_));
+  else
     write_frame(frame, step.time, balls_vtp(step.balls, step.period),
                 liner_vtp(outline_, step.mill_angle, step.period));
 }

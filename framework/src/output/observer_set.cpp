@@ -72,7 +72,8 @@ ObserverSet::ObserverSet(const SceneSpec& scene, const MillModel& model, std::fi
   if (o.charge_profile)
     profile_ =
         std::make_unique<ChargeProfile>(shell_radius_, o.profile_cell, o.profile_every, start);
-  if (o.vtk_every > 0.0) vtk_ = std::make_unique<VtkSeries>(dir_, o.vtk_every, outline_);
+  if (o.vtk_every > 0.0)
+    vtk_ = std::make_unique<VtkSeries>(dir_, o.vtk_every, outline_, shell_radius_);
   for (ContactObserver* p : std::initializer_list<ContactObserver*>{spectra_.get(), wear_.get(),
                                                                     profile_.get(), vtk_.get()})
     if (p != nullptr) active_.push_back(p);
@@ -112,6 +113,7 @@ void ObserverSet::write_results() const {
     const EndWallWearResult r = end_wear_->result();
     if (r.window_s > 0.0) {
       write_file_atomically(dir_ / "end_wall_wear.csv", end_wall_wear_csv(r));
+      write_file_atomically(dir_ / "end_wall_wear_by_angle.csv", end_wall_wear_by_angle_csv(r));
       write_end_wall_wear_png(r, dir_ / "end_wall_wear.png");
     }
   }
@@ -132,7 +134,8 @@ std::vector<std::string> ObserverSet::files() const {
              {"impact_spectra.csv", "impact_energy_density.png", "impact_energy_cumulative.png",
               "impact_velocity_density.png", "impact_velocity_cumulative.png"});
   if (wear_) f.insert(f.end(), {"wear_map.csv", "wear_map.png", "wear_profile.png"});
-  if (end_wear_) f.insert(f.end(), {"end_wall_wear.csv", "end_wall_wear.png"});
+  if (end_wear_)
+    f.insert(f.end(), {"end_wall_wear.csv", "end_wall_wear_by_angle.csv", "end_wall_wear.png"});
   if (profile_) f.insert(f.end(), {"charge_occupancy.csv", "charge_profile.png"});
   if (vtk_) f.insert(f.end(), {"vtk/balls.pvd", "vtk/liner.pvd"});
   return f;

@@ -186,10 +186,6 @@ void build_slab(const SceneSpec& scene, const std::vector<int>& counts, double f
                 MillContacts contacts, MillModel& model) {
   model.kind = scene.model;
   const bool mill = scene.model == ModelKind::mill_3d;
-  if (mill && scene.output.vtk_every > 0.0)
-    throw SceneError(scene.place("output.vtk_every"), "output.vtk_every",
-                     "VTK frames do not run on model.kind = \"mill_3d\" yet (its impact "
-                     "spectra, wear maps and charge profile do); switch them off for this model");
   model.ball_counts = counts;
   model.balls = std::accumulate(counts.begin(), counts.end(), 0);
   std::vector<double> radii;
