@@ -54,8 +54,9 @@ std::vector<BallPair> image_by_image(const Balls3d& b, double period) {
 }
 
 TEST(PeriodicGrid, FindsThePairsOfAnImageByImageSearch) {
-  // Periods of one cell (a column search) and of several cells along z.
-  for (const double period : {0.045, 0.2}) {
+  // Periods of one cell (a column search), of the fewest cells along z that the stencil
+  // allows (its forward and backward offsets meet across the boundary), and of many.
+  for (const double period : {0.045, 0.05, 0.2}) {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> d(0.01, 0.02), xy(-0.1, 0.1), z(-period, 2.0 * period);
     std::vector<double> diameters(600);
@@ -79,7 +80,7 @@ TEST(PeriodicGrid, FindsThePairsOfAnImageByImageSearch) {
     }
     EXPECT_GT(through, 10) << "period " << period;
     EXPECT_GT(expected.size(), 200u);
-    EXPECT_EQ(grid.cells_along_z() >= 3, period == 0.2);
+    EXPECT_EQ(grid.cells_along_z() > 1, period > 0.045);
   }
 }
 

@@ -18,16 +18,44 @@ bool overlap(const double* x, const double* y, const double* z, const double* ra
   return dx * dx + dy * dy + dz * dz < reach * reach;
 }
 
+// `found`, each pair once as (lower, higher) in any order, into `out` sorted by (i, j): a
+// counting sort by i (`start`: scratch), then an insertion sort of each ball's few partners.
+void sort_pairs(const std::vector<BallPair>& found, size_t n, std::vector<uint32_t>& start,
+                std::vector<BallPair>& out) {
+  start.assign(n + 1, 0);
+  for (const BallPair& p : found)
+    ++start[p.i + 1];
+  for (size_t b = 0; b < n; ++b)
+    start[b + 1] += start[b];
+  out.resize(found.size());
+  for (const BallPair& p : found)
+    out[start[p.i]++] = p; // start[b] ends as the end of ball b's pairs
+  size_t begin = 0;
+  for (size_t b = 0; b < n; ++b) {
+    for (size_t a = begin + 1; a < start[b]; ++a) {
+      const BallPair p = out[a];
+      size_t c = a;
+      for (; c > begin && out[c - 1].j > p.j; --c)
+        out[c] = out[c - 1];
+      out[c] = p;
+    }
+    begin = start[b];
+  }
+}
+
 } // namespace
 
-PeriodicGrid::PeriodicGrid(double half_extent, double period, double cell_size)
-    : cells_per_side_(std::max(1, static_cast<int>(std::floor(2.0 * half_extent / cell_size)))),
-      cells_z_(static_cast<int>(std::floor(period / cell_size))), origin_(-half_extent),
-      inv_cell_(cells_per_side_ / (2.0 * half_extent)), period_(period),
-      inv_period_(1.0 / period) {
-  if (cells_z_ < 3) cells_z_ = 1; // two cells would make the -1 and +1 neighbours the same
+PeriodicGrid::PeriodicGrid(double half_extent, double period, double reach)
+    : cells_per_side_(
+          std::max(1, static_cast<int>(std::floor(2.0 * half_extent * reach_cells / reach)))),
+      cells_z_(static_cast<int>(std::floor(period * reach_cells / reach))), origin_(-half_extent),
+      inv_cell_(cells_per_side_ / (2.0 * half_extent)), period_(period), inv_period_(1.0 / period) {
+  // Fewer cells would make a forward z offset meet a backward one through the boundary.
+  if (cells_z_ < 2 * reach_cells + 1) cells_z_ = 1;
   inv_cell_z_ = cells_z_ / period;
-  z_neighbours_ = cells_z_ == 1 ? std::vector<int>{0} : std::vector<int>{-1, 0, 1};
+  if (cells_z_ > 1)
+    for (int dz = 1; dz <= reach_cells; ++dz)
+      forward_z_.push_back(dz);
 }
 
 int PeriodicGrid::cell_xy(double v) const {
@@ -43,9 +71,22 @@ int PeriodicGrid::cell_z(double v) const {
   return static_cast<int>(std::min(c, static_cast<double>(cells_z_ - 1)));
 }
 
+void PeriodicGrid::gather_by_cell(const double* x, const double* y, const double* z,
+                                  const double* radius) {
+  const size_t n = balls_by_cell_.size();
+  for (auto* v : {&sorted_x_, &sorted_y_, &sorted_z_, &sorted_radius_})
+    v->resize(n);
+  for (size_t p = 0; p < n; ++p) {
+    const uint32_t b = balls_by_cell_[p];
+    sorted_x_[p] = x[b], sorted_y_[p] = y[b], sorted_z_[p] = z[b], sorted_radius_[p] = radius[b];
+  }
+}
+
+// Each pair is tested once, from the ball that comes first in cell order's half of the
+// stencil: the tests see x[i] - x[j] or its exact negation (and the minimum image of either),
+// so they find the same pairs as a test of every i < j.
 void PeriodicGrid::overlapping_pairs(const double* x, const double* y, const double* z,
                                      const double* radius, size_t n, std::vector<BallPair>& out) {
-  out.clear();
   const auto layer = static_cast<uint32_t>(cells_per_side_ * cells_per_side_);
   const size_t cells = static_cast<size_t>(layer) * cells_z_;
   cell_of_ball_.resize(n);
@@ -53,35 +94,56 @@ void PeriodicGrid::overlapping_pairs(const double* x, const double* y, const dou
     cell_of_ball_[b] = static_cast<uint32_t>(cell_z(z[b])) * layer +
                        static_cast<uint32_t>(cell_xy(y[b]) * cells_per_side_ + cell_xy(x[b]));
   sort_by_cell(cell_of_ball_, cells, cell_start_, balls_by_cell_);
+  gather_by_cell(x, y, z, radius);
+  found_.clear();
+  uint32_t cell = 0;
+  for (int cz = 0; cz < cells_z_; ++cz)
+    for (int cy = 0; cy < cells_per_side_; ++cy)
+      for (int cx = 0; cx < cells_per_side_; ++cx, ++cell)
+        for (uint32_t p = cell_start_[cell]; p < cell_start_[cell + 1]; ++p)
+          forward_pairs(p, cx, cy, cz);
+  sort_pairs(found_, n, first_ball_start_, out);
+}
 
-  // As in the 2D grid: the three cells of a row are one range of balls_by_cell_, candidates
-  // are kept without a branch on the distance test and sorted by insertion.
-  for (uint32_t i = 0; i < n; ++i) {
-    const uint32_t in_layer = cell_of_ball_[i] % layer;
-    const int cx = static_cast<int>(in_layer % cells_per_side_);
-    const int cy = static_cast<int>(in_layer / cells_per_side_);
-    const int cz = static_cast<int>(cell_of_ball_[i] / layer);
-    const int gx_first = std::max(cx - 1, 0);
-    const int gx_last = std::min(cx + 1, cells_per_side_ - 1);
-    size_t count = 0;
-    for (const int dz : z_neighbours_) {
-      const int gz = (cz + dz + cells_z_) % cells_z_;
-      for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, cells_per_side_ - 1); ++gy) {
-        const uint32_t row = static_cast<uint32_t>(gz) * layer +
-                             static_cast<uint32_t>(gy * cells_per_side_);
-        const uint32_t begin = cell_start_[row + gx_first];
-        const uint32_t end = cell_start_[row + gx_last + 1];
-        if (candidates_.size() < count + (end - begin)) candidates_.resize(2 * (count + end - begin));
-        uint32_t* found = candidates_.data();
-        for (uint32_t k = begin; k < end; ++k) {
-          const uint32_t j = balls_by_cell_[k];
-          found[count] = j;
-          count += static_cast<size_t>(j > i) &
-                   static_cast<size_t>(overlap(x, y, z, radius, i, j, period_, inv_period_));
-        }
-      }
-    }
-    append_sorted_pairs(i, candidates_.data(), count, out);
+// Appends to candidates_[count..] the positions in [begin, end) of cell order that overlap
+// the ball at p; candidates are kept without a branch on the distance test.
+size_t PeriodicGrid::scan(uint32_t p, uint32_t begin, uint32_t end, size_t count) {
+  if (candidates_.size() < count + (end - begin)) candidates_.resize(2 * (count + end - begin));
+  uint32_t* found = candidates_.data();
+  for (uint32_t k = begin; k < end; ++k) {
+    found[count] = k;
+    count += static_cast<size_t>(overlap(sorted_x_.data(), sorted_y_.data(), sorted_z_.data(),
+                                         sorted_radius_.data(), p, k, period_, inv_period_));
+  }
+  return count;
+}
+
+// The forward half of the stencil, in (z, y, x) order of offsets: the rest of its own row
+// (its own cell's later balls and the cells after it), the later rows of its own layer, then
+// the whole rows of the layers above it (wrapped). As in the 2D grid, the cells of a row are
+// one range of balls_by_cell_.
+void PeriodicGrid::forward_pairs(uint32_t p, int cx, int cy, int cz) {
+  const auto layer = static_cast<uint32_t>(cells_per_side_ * cells_per_side_);
+  const int last = cells_per_side_ - 1;
+  const int gx_first = std::max(cx - reach_cells, 0), gx_last = std::min(cx + reach_cells, last);
+  const int gy_first = std::max(cy - reach_cells, 0), gy_last = std::min(cy + reach_cells, last);
+  const auto row_of = [&](int gz, int gy) {
+    return static_cast<uint32_t>(gz) * layer + static_cast<uint32_t>(gy * cells_per_side_);
+  };
+  size_t count = scan(p, p + 1, cell_start_[row_of(cz, cy) + gx_last + 1], 0);
+  for (int gy = cy + 1; gy <= gy_last; ++gy)
+    count = scan(p, cell_start_[row_of(cz, gy) + gx_first],
+                 cell_start_[row_of(cz, gy) + gx_last + 1], count);
+  for (const int dz : forward_z_) {
+    const int gz = (cz + dz) % cells_z_;
+    for (int gy = gy_first; gy <= gy_last; ++gy)
+      count = scan(p, cell_start_[row_of(gz, gy) + gx_first],
+                   cell_start_[row_of(gz, gy) + gx_last + 1], count);
+  }
+  const uint32_t i = balls_by_cell_[p];
+  for (size_t c = 0; c < count; ++c) {
+    const uint32_t j = balls_by_cell_[candidates_[c]];
+    found_.push_back({std::min(i, j), std::max(i, j)});
   }
 }
 

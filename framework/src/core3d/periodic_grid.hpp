@@ -21,10 +21,11 @@ inline double minimum_image(double dz, double period, double inverse_period) {
 class PeriodicGrid {
 public:
   // Covers [-half_extent, half_extent]^2 in (x, y) and the period [m] along z with cells at
-  // least `cell_size` [m] wide. Along z it takes at least three cells, or else one cell
-  // holding the whole period (then every ball of a column is a candidate). Positions outside
-  // in (x, y) are clamped into the border cells; z may lie anywhere (it is wrapped).
-  PeriodicGrid(double half_extent, double period, double cell_size);
+  // least `reach` / reach_cells wide, `reach` [m] being the largest radius sum. Along z it
+  // takes at least 2 reach_cells + 1 cells, or else one cell holding the whole period (then
+  // every ball of a column is a candidate). Positions outside in (x, y) are clamped into the
+  // border cells; z may lie anywhere (it is wrapped).
+  PeriodicGrid(double half_extent, double period, double reach);
 
   // All pairs of spheres that overlap with the minimum image along z, sorted by (i, j).
   // Exact when the period is at least twice the largest radius sum.
@@ -33,13 +34,26 @@ public:
 
   int cells_along_z() const { return cells_z_; }
 
+  // Cells per reach: a stencil of 5 x 5 x 5 cells of half a reach searches 15.6 reach^3
+  // around a ball, 3 x 3 x 3 cells of one reach 27 reach^3.
+  static constexpr int reach_cells = 2;
+
 private:
   int cell_xy(double v) const;
   int cell_z(double v) const;
+  // The balls' coordinates and radii in cell order (balls_by_cell_), for the scans.
+  void gather_by_cell(const double* x, const double* y, const double* z, const double* radius);
+  // The pairs of the ball at position p of cell order with the balls after it in its own cell
+  // and in the cells of the forward half of its stencil, appended to found_.
+  void forward_pairs(uint32_t p, int cx, int cy, int cz);
+  size_t scan(uint32_t p, uint32_t begin, uint32_t end, size_t count);
   int cells_per_side_, cells_z_;
   double origin_, inv_cell_, period_, inv_period_, inv_cell_z_;
   std::vector<uint32_t> cell_of_ball_, cell_start_, balls_by_cell_, candidates_;
-  std::vector<int> z_neighbours_; // the distinct z offsets of a cell's neighbourhood
+  std::vector<double> sorted_x_, sorted_y_, sorted_z_, sorted_radius_;
+  std::vector<BallPair> found_;            // each pair once as (lower, higher), unsorted
+  std::vector<uint32_t> first_ball_start_; // for sorting found_ by its first ball
+  std::vector<int> forward_z_;             // z offsets of the forward half: 1 .. reach_cells
 };
 
 // The same pairs found by checking every pair; the reference for tests.
