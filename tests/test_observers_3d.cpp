@@ -429,6 +429,7 @@ TEST(Observers3dRun, BothModelsWriteTheObserversFilesScaledAsThePower) {
     EXPECT_EQ(fs::exists(dir / "end_wall_wear.csv"), mill) << kind;
     EXPECT_EQ(fs::exists(dir / "end_wall_wear.png"), mill) << kind;
     EXPECT_EQ(fs::exists(dir / "end_wall_wear_by_angle.csv"), mill) << kind;
+    EXPECT_EQ(fs::exists(dir / "end_wall_wear_by_angle.png"), mill) << kind;
     if (mill) { // by angle and by radius: the same power, wall by wall
       const auto power = [&](const char* file, int wall) {
         double sum = 0.0;

@@ -192,12 +192,13 @@ void write_wear_profile_png(const WearResult& r, double scale, double mill_lengt
   write_plot_png(file, plot);
 }
 
-void write_end_wall_wear_png(const EndWallWearResult& r, const std::filesystem::path& file) {
-  LinePlot plot{"end wall wear against radius (whole mill)",
-                "radius [m]",
-                "power per end wall area [W/m^2]",
-                {},
-                {}};
+namespace {
+
+// Both end walls' normal and shear power per wall area as steps across each bin:
+// `add_steps(wall, normal, shear)` fills a wall's two series.
+template <class AddSteps>
+void write_end_wall_plot(LinePlot plot, const AddSteps& add_steps,
+                         const std::filesystem::path& file) {
   for (int wall = 0; wall < 2; ++wall) {
     PlotSeries normal{
         fmt::format("wall {} normal", wall), {}, {}, {}, false, wall == 1, {0.10, 0.30, 0.75}};
@@ -208,20 +209,59 @@ void write_end_wall_wear_png(const EndWallWearResult& r, const std::filesystem::
                      false,
                      wall == 1,
                      {0.85, 0.35, 0.05}};
-    for (const EndWallBin& b : r.bins) {
-      if (b.wall != wall) continue;
-      const double k = 1.0 / (r.window_s * b.area());
-      for (const double x : {b.r0, b.r1}) { // steps: each ring's value across its width
-        normal.x.push_back(x);
-        normal.y.push_back(b.normal * k);
-        shear.x.push_back(x);
-        shear.y.push_back(b.shear * k);
-      }
-    }
+    add_steps(wall, normal, shear);
     plot.series.push_back(std::move(normal));
     plot.series.push_back(std::move(shear));
   }
   write_plot_png(file, plot);
+}
+
+void add_step(PlotSeries& series, double x0, double x1, double y) {
+  series.x.insert(series.x.end(), {x0, x1});
+  series.y.insert(series.y.end(), {y, y});
+}
+
+} // namespace
+
+void write_end_wall_wear_png(const EndWallWearResult& r, const std::filesystem::path& file) {
+  LinePlot plot{"end wall wear against radius (whole mill)",
+                "radius [m]",
+                "power per end wall area [W/m^2]",
+                {},
+                {}};
+  write_end_wall_plot(
+      std::move(plot),
+      [&r](int wall, PlotSeries& normal, PlotSeries& shear) {
+        for (const EndWallBin& b : r.bins) {
+          if (b.wall != wall) continue;
+          const double k = 1.0 / (r.window_s * b.area());
+          add_step(normal, b.r0, b.r1, b.normal * k);
+          add_step(shear, b.r0, b.r1, b.shear * k);
+        }
+      },
+      file);
+}
+
+void write_end_wall_wear_by_angle_png(const EndWallWearResult& r,
+                                      const std::filesystem::path& file) {
+  LinePlot plot{"end wall wear against angle in the mill frame (whole mill)",
+                "angle from the liner's +x axis, counter-clockwise [deg]",
+                "power per end wall area [W/m^2]",
+                {},
+                {}};
+  constexpr double degrees = 180.0 / std::numbers::pi;
+  write_end_wall_plot(
+      std::move(plot),
+      [&r](int wall, PlotSeries& normal, PlotSeries& shear) {
+        for (const EndWallSector& sector : r.sectors) {
+          if (sector.wall != wall) continue;
+          const double k = 1.0 / (r.window_s * sector.area(r.radius));
+          const double a0 = sector.theta0 * degrees, a1 = sector.theta1 * degrees;
+          add_step(normal, a0, a1, sector.normal * k);
+          add_step(shear, a0, a1, sector.shear * k);
+        }
+      },
+      file);
 }
 
 void write_profile_png(const OccupancyGrid& g, const ChargeShape& shape, const MorrellAngles& m,

@@ -22,8 +22,11 @@ void write_wear_png(const WearResult& r, const WearMap& map, double scale, doubl
 // have no length, are left out; they are in the CSV).
 void write_wear_profile_png(const WearResult& r, double scale, double mill_length,
                             const std::filesystem::path& file);
-// A whole mill's end walls: normal and shear power per wall area against radius, both walls.
+// A whole mill's end walls: normal and shear power per wall area against radius, both walls;
+// and against the angle in the mill frame.
 void write_end_wall_wear_png(const EndWallWearResult& r, const std::filesystem::path& file);
+void write_end_wall_wear_by_angle_png(const EndWallWearResult& r,
+                                      const std::filesystem::path& file);
 // The occupancy (viridis) with the toe, shoulder, probe circle, centre of gravity and Morrell's
 // angles marked.
 void write_profile_png(const OccupancyGrid& g, const ChargeShape& shape, const MorrellAngles& m,

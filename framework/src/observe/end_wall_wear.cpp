@@ -1,5 +1,7 @@
 #include "observe/end_wall_wear.hpp"
 
+#include "observe/mill_frame.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -36,15 +38,14 @@ void EndWallWear::observe(const StepContacts3d& step) {
   if (first_step_ == 0) first_step_ = step.step;
   last_step_ = step.step;
   dt_ = step.dt;
-  const double c = std::cos(step.mill_angle), s = std::sin(step.mill_angle);
+  const MillFrame mill(step.mill_angle);
   for (size_t k = 0; k < step.end_walls.size(); ++k) {
     const EndWallContact3d& contact = step.end_walls[k];
     const double r = std::hypot(contact.cx, contact.cy);
     const int ring = std::min(rings_ - 1, static_cast<int>(r / ring_width_));
     book(bins_[static_cast<size_t>(contact.wall * rings_ + ring)], step.end_wall_batch, k);
-    // The contact point in the mill frame (as WearMap turns a liner contact's), its angle.
-    const double theta =
-        std::atan2(-s * contact.cx + c * contact.cy, c * contact.cx + s * contact.cy);
+    const double theta = std::atan2(mill.y_of(contact.cx, contact.cy), // in the mill frame
+                                    mill.x_of(contact.cx, contact.cy));
     const double turned = theta < 0.0 ? theta + two_pi : theta;
     const int sector = std::min(sectors_ - 1, static_cast<int>(turned / two_pi * sectors_));
     book(sector_bins_[static_cast<size_t>(contact.wall * sectors_ + sector)], step.end_wall_batch,

@@ -1,5 +1,7 @@
 #include "observe/wear_map.hpp"
 
+#include "observe/mill_frame.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -46,15 +48,15 @@ void WearMap::add(uint64_t step, double dt, double mill_angle, std::span<const W
   if (first_step_ == 0) first_step_ = step;
   last_step_ = step;
   dt_ = dt;
-  const double c = std::cos(mill_angle), s = std::sin(mill_angle);
+  const MillFrame mill(mill_angle);
   const int primitives = static_cast<int>(period_.outline.size());
   for (size_t w = 0; w < walls.size(); ++w) {
     const Wall& contact = walls[w];
     int bin;
     if (contact.feature < primitives) {
-      const double mx = c * contact.cx + s * contact.cy; // to the mill frame
-      const double my = -s * contact.cx + c * contact.cy;
-      bin = bin_of(contact.feature, period_.position_on(contact.feature, mx, my));
+      bin = bin_of(contact.feature,
+                   period_.position_on(contact.feature, mill.x_of(contact.cx, contact.cy),
+                                       mill.y_of(contact.cx, contact.cy)));
     } else {
       bin = corner_of(contact.feature - primitives);
     }

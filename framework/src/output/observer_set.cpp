@@ -115,6 +115,7 @@ void ObserverSet::write_results() const {
       write_file_atomically(dir_ / "end_wall_wear.csv", end_wall_wear_csv(r));
       write_file_atomically(dir_ / "end_wall_wear_by_angle.csv", end_wall_wear_by_angle_csv(r));
       write_end_wall_wear_png(r, dir_ / "end_wall_wear.png");
+      write_end_wall_wear_by_angle_png(r, dir_ / "end_wall_wear_by_angle.png");
     }
   }
   if (profile_ && profile_->samples() > 0) {
@@ -135,7 +136,8 @@ std::vector<std::string> ObserverSet::files() const {
               "impact_velocity_density.png", "impact_velocity_cumulative.png"});
   if (wear_) f.insert(f.end(), {"wear_map.csv", "wear_map.png", "wear_profile.png"});
   if (end_wear_)
-    f.insert(f.end(), {"end_wall_wear.csv", "end_wall_wear_by_angle.csv", "end_wall_wear.png"});
+    f.insert(f.end(), {"end_wall_wear.csv", "end_wall_wear_by_angle.csv", "end_wall_wear.png",
+                       "end_wall_wear_by_angle.png"});
   if (profile_) f.insert(f.end(), {"charge_occupancy.csv", "charge_profile.png"});
   if (vtk_) f.insert(f.end(), {"vtk/balls.pvd", "vtk/liner.pvd"});
   return f;
