@@ -19,17 +19,6 @@ namespace {
 constexpr double k_n = 4.0e5; // [N/m]
 constexpr double k_t = 3.0e5; // [N/m]
 
-Balls3d spheres(const std::vector<double>& diameters) {
-  Balls3d b(static_cast<Eigen::Index>(diameters.size()));
-  for (Eigen::Index i = 0; i < b.size(); ++i) {
-    const double d = diameters[static_cast<size_t>(i)];
-    b.radius[i] = 0.5 * d;
-    b.mass[i] = sphere_mass(d);
-    b.inertia[i] = 0.4 * b.mass[i] * b.radius[i] * b.radius[i];
-  }
-  return b;
-}
-
 // Spheres between end walls `length` [m] apart, no liner, no gravity; the linear law for
 // every pair at `steps` steps per contact of the lightest sphere on a wall.
 Engine3dSetup between_walls(const std::vector<double>& diameters, double length, double e,

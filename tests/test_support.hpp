@@ -4,6 +4,7 @@
 #include "conformance/law_conformance.hpp"
 #include "core/balls.hpp"
 #include "core/engine.hpp"
+#include "core3d/balls_3d.hpp"
 #include "plugins/contact_model.hpp"
 #include "plugins/geometry_outline.hpp"
 #include "plugins/plugin_registry.hpp"
@@ -87,6 +88,19 @@ inline Balls make_balls(const std::vector<double>& diameters, double density = s
 
 inline Balls make_balls(int n, double diameter, double density = steel_density) {
   return make_balls(std::vector<double>(static_cast<size_t>(n), diameter), density);
+}
+
+// Spheres of the given diameters at the origin, at rest, with solid-sphere inertia
+// 2 m r^2 / 5 (steel).
+inline Balls3d spheres(const std::vector<double>& diameters) {
+  Balls3d b(static_cast<Eigen::Index>(diameters.size()));
+  for (Eigen::Index i = 0; i < b.size(); ++i) {
+    const double d = diameters[static_cast<size_t>(i)];
+    b.radius[i] = 0.5 * d;
+    b.mass[i] = sphere_mass(d);
+    b.inertia[i] = 0.4 * b.mass[i] * b.radius[i] * b.radius[i];
+  }
+  return b;
 }
 
 // Damping ratio of the linear law for restitution e.
