@@ -126,10 +126,9 @@ private:
   std::shared_ptr<const ContactModel> ball_ball_;
   std::shared_ptr<const ContactModel> ball_liner_;
   // Several materials: each ball's, the models of the pair classes (row: the ball's material;
-  // column: the other ball's, or shell 0 / lifter 1) and the model of each contact of a batch.
+  // column: the other ball's, or shell 0 / lifter 1).
   std::vector<uint8_t> ball_material_;
   PairModels<ContactBatchBuffer> ball_ball_models_, ball_liner_models_;
-  std::vector<uint8_t> contact_model_;
   double dt_;
   std::array<double, 2> gravity_;
   double mill_omega_ = 0.0;

@@ -69,11 +69,30 @@ public:
   // written back in place. A law computes each contact on its own, so the results are those of
   // evaluating every contact in a batch of its model alone.
   template <class Batch> void evaluate(Batch& batch, const uint8_t* model_of);
+  // Evaluates `batch` with `single` when the table holds one model (no materials), else each
+  // contact c with the model of its cell: `cell_of(c)` gives the (row, column) materials of
+  // its two bodies.
+  template <class Batch, class CellOf>
+  void evaluate_by_cell(const ContactModel& single, Batch& batch, const CellOf& cell_of);
 
 private:
   Part part_;                     // the contacts of one model
   std::vector<uint32_t> members_; // their places in the whole batch
+  std::vector<uint8_t> model_of_; // each contact's model, in evaluate_by_cell
 };
+
+template <class Part>
+template <class Batch, class CellOf>
+void PairModels<Part>::evaluate_by_cell(const ContactModel& single, Batch& batch,
+                                        const CellOf& cell_of) {
+  if (!several()) return evaluate_model(single, batch);
+  model_of_.resize(batch.count);
+  for (size_t c = 0; c < batch.count; ++c) {
+    const auto [row, column] = cell_of(c);
+    model_of_[c] = model_of(row, column);
+  }
+  evaluate(batch, model_of_.data());
+}
 
 template <class Part>
 template <class Batch>

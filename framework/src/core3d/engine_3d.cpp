@@ -560,21 +560,15 @@ void Engine3d::use_materials(const ContactMaterials& m) {
 }
 
 void Engine3d::evaluate_ball_ball(millsim_contact_batch_3d& batch) {
-  if (!ball_ball_models_.several()) return ball_ball_->evaluate_3d(batch);
-  contact_model_.resize(batch.count);
-  for (size_t c = 0; c < batch.count; ++c)
-    contact_model_[c] =
-        ball_ball_models_.model_of(ball_material_[pairs_[c].i], ball_material_[pairs_[c].j]);
-  ball_ball_models_.evaluate(batch, contact_model_.data());
+  ball_ball_models_.evaluate_by_cell(*ball_ball_, batch, [this](size_t c) {
+    return std::pair{ball_material_[pairs_[c].i], ball_material_[pairs_[c].j]};
+  });
 }
 
 void Engine3d::evaluate_ball_liner(millsim_contact_batch_3d& batch) {
-  if (!ball_liner_models_.several()) return ball_liner_->evaluate_3d(batch);
-  contact_model_.resize(batch.count);
-  for (size_t c = 0; c < batch.count; ++c)
-    contact_model_[c] = ball_liner_models_.model_of(ball_material_[walls_[c].ball],
-                                                    walls_[c].surface == MILLSIM_SURFACE_LIFTER);
-  ball_liner_models_.evaluate(batch, contact_model_.data());
+  ball_liner_models_.evaluate_by_cell(*ball_liner_, batch, [this](size_t c) {
+    return std::pair{ball_material_[walls_[c].ball], walls_[c].surface == MILLSIM_SURFACE_LIFTER};
+  });
 }
 
 double Engine3d::kinetic_energy() const {

@@ -177,7 +177,6 @@ private:
   std::shared_ptr<const ContactModel> ball_liner_;
   std::vector<uint8_t> ball_material_;
   PairModels<ContactBatch3dBuffer> ball_ball_models_, ball_liner_models_;
-  std::vector<uint8_t> contact_model_;
   double dt_;
   std::array<double, 3> gravity_;
   double period_, inverse_period_;
