@@ -4,7 +4,10 @@
 # same stiffness, damping and friction, the liner's cross-section extruded over the slab's
 # period as an STL turning at the same speed, periodic along the axis, the same time step and
 # number of steps, the mill turning. The issue's target: millsim at least 6x faster per step.
-# Usage: bench/liggghts_side_by_side_3d.sh [STEPS [ARC_PIECES [SCENE]]]   (defaults 20000, 30)
+# Usage: bench/liggghts_side_by_side_3d.sh [STEPS [ARC_PIECES [SCENE|- [TURNED]]]]
+#   defaults 20000 steps, 30 chords per arc, the standard slab (-), TURNED 0: the steps start
+#   from the bed settled at rest; TURNED > 0: after the mill has turned that many revolutions
+#   (the charge cascading, as in a run's measured revolutions).
 # Installs the Debian package `liggghts` when it is missing (needs root). Single thread.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +22,7 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
-"$generator" "$dir" "$steps" "$pieces" ${3:+"$3"} | tee "$dir/millsim.txt"
+"$generator" "$dir" "$steps" "$pieces" "${3:--}" "${4:-0}" | tee "$dir/millsim.txt"
 field() { awk -v k="$1" '$1 == k {print $2}' "$2"; }
 
 # LIGGGHTS's "Loop time of T on 1 procs for N steps" is the time of the run alone.

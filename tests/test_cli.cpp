@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -122,6 +123,34 @@ TEST(Cli, RunWritesSummaryAndPowerTableIdenticallyRunToRun) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// The seconds per particle-step behind the long-run warning, read back from its two figures
+// ("about N particle-steps ... roughly H hours"); NaN when the warning is missing.
+double warned_seconds_per_particle_step(const std::string& output) {
+  const size_t about = output.find("about ");
+  const size_t roughly = output.find("roughly ");
+  if (about == std::string::npos || roughly == std::string::npos) return std::nan("");
+  return std::stod(output.substr(roughly + 8)) * 3600.0 / std::stod(output.substr(about + 6));
+}
+
+TEST(Cli, LongRunWarningCountsTheModelsCostPerParticleStep) {
+  // Runs of a quarter hour or more in either model (2D: 20 000 revolutions of the small mill,
+  // 5e10 particle-steps; the slab: 2 000, 9e10), each refused right after the warnings by a
+  // frame count over MILLSIM_MAX_FRAMES, so that nothing runs.
+  const std::string args = " --snapshot-every 1e-3 -o " + fresh_test_dir("long_run").string();
+  const CliResult slice = run_millsim("run " + small_mill + " --set run.revolutions=20000" + args,
+                                      "MILLSIM_MAX_FRAMES=10");
+  const CliResult slab =
+      run_millsim("run " MILLSIM_SOURCE_DIR "/tests/scenes/small_slab.toml --set "
+                  "run.revolutions=2000" +
+                      args,
+                  "MILLSIM_MAX_FRAMES=10");
+  EXPECT_EQ(slice.code, 2) << slice.output;
+  EXPECT_EQ(slab.code, 2) << slab.output;
+  // 3 significant figures each: within 1 %. 3D spheres cost about 3.5 times a 2D disc.
+  EXPECT_NEAR(warned_seconds_per_particle_step(slice.output), 2e-8, 2e-10) << slice.output;
+  EXPECT_NEAR(warned_seconds_per_particle_step(slab.output), 7e-8, 7e-10) << slab.output;
 }
 
 bool is_png(const fs::path& file) {

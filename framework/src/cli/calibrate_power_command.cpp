@@ -179,7 +179,8 @@ bool inputs_valid(const CalibratePowerOptions& o) {
     const MillModel m = build_mill(s);
     if (x == lo) {
       warn_if_coarse_time_step(s, m);
-      warn_if_long_run(m.particle_steps * o.max_evaluations);
+      warn_if_long_run(m.particle_steps * o.max_evaluations,
+                       estimated_wall_s(m) * o.max_evaluations);
     }
   }
   return true;

@@ -140,9 +140,10 @@ int convergence_command(const ConvergenceOptions& o) {
     fmt::print(stderr, "millsim: {}\n", e.what());
     return exit_bad_input;
   }
-  warn_if_long_run(model.particle_steps * std::accumulate(o.time_step_factors.begin(),
-                                                          o.time_step_factors.end(), 0.0,
-                                                          [](double sum, double f) { return sum + 1.0 / f; }));
+  // Each factor f runs 1 / f as many steps as the scene.
+  const double runs = std::accumulate(o.time_step_factors.begin(), o.time_step_factors.end(), 0.0,
+                                      [](double sum, double f) { return sum + 1.0 / f; });
+  warn_if_long_run(model.particle_steps * runs, estimated_wall_s(model) * runs);
   const fs::path dir(o.output);
   fmt::print(stderr, "millsim: convergence of {} ({} balls, {} measured revolutions), time "
                      "steps x {}; output in {}\n",

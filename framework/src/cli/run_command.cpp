@@ -78,7 +78,7 @@ int run_command(const RunOptions& options) {
   const SceneSpec scene = load_scene(options.scene, options.overrides);
   const MillModel model = build_mill(scene);
   warn_if_coarse_time_step(scene, model);
-  warn_if_long_run(model.particle_steps);
+  warn_if_long_run(model.particle_steps, estimated_wall_s(model));
   check_frame_count(options, scene);
   if (options.colour_by == "axial" && model.kind == ModelKind::slice_2d) {
     fmt::print(stderr, "millsim: --colour-by axial colours the balls by their position along "

@@ -55,10 +55,12 @@ int sweep_command(const SweepOptions& options) {
     fmt::print(stderr, "millsim: resolved {} of {:.0f} cases\n", built, count);
   });
 
-  double particle_steps = 0.0;
-  for (const StudyCase& c : cases)
+  double particle_steps = 0.0, wall_s = 0.0;
+  for (const StudyCase& c : cases) {
     particle_steps += c.model->particle_steps;
-  warn_if_long_run(particle_steps);
+    wall_s += estimated_wall_s(*c.model);
+  }
+  warn_if_long_run(particle_steps, wall_s);
 
   std::unique_ptr<Transport> transport =
       launched_by_mpirun() ? make_mpi_transport() : std::make_unique<LocalTransport>();

@@ -16,9 +16,11 @@ bool warn_if_coarse_time_step(const SceneSpec& scene, const MillModel& model) {
   return true;
 }
 
-bool warn_if_long_run(double particle_steps) {
-  constexpr double seconds_per_particle_step = 2e-8; // README, Performance: 17-27 ns
-  const double wall_s = particle_steps * seconds_per_particle_step;
+double seconds_per_particle_step(ModelKind kind) {
+  return is_3d(kind) ? 7e-8 : 2e-8;
+}
+
+bool warn_if_long_run(double particle_steps, double wall_s) {
   if (!(wall_s > 600.0)) return false;
   fmt::print(stderr,
              "millsim: warning: about {:.3g} particle-steps (balls x time steps): roughly {:.3g} "
