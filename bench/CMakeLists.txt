@@ -20,9 +20,10 @@ target_link_libraries(millsim_liggghts_input_3d PRIVATE millsim_liggghts_files m
 target_compile_definitions(millsim_liggghts_input_3d PRIVATE MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(millsim_liggghts_input_3d linear_spring_dashpot rectangular_lifters)
 
-# The 3D engine on the standard mill as a periodic slab; a whole mill's VTK frame.
+# The 3D engine on the standard mill as a periodic slab, or from a 3D run's checkpoint; a whole
+# mill's VTK frame.
 add_executable(millsim_bench_3d bench_slab_3d.cpp)
-target_link_libraries(millsim_bench_3d PRIVATE millsim_setup millsim_scene millsim_observe
+target_link_libraries(millsim_bench_3d PRIVATE millsim_run millsim_setup millsim_scene millsim_observe
                       millsim_core3d benchmark::benchmark millsim_warnings)
 target_compile_definitions(millsim_bench_3d PRIVATE MILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(millsim_bench_3d linear_spring_dashpot rectangular_lifters)
