@@ -13,7 +13,7 @@ bool warn_if_coarse_time_step(const SceneSpec& scene, const MillModel& model);
 
 // A typical cost of one particle-step on one core [s] for the model: 2e-8 for the 2D slice,
 // 7e-8 for the 3D models (README, Performance: 17-27 ns in 2D, 38-125 ns for 3D slabs and
-// whole mills).
+// whole mills of up to 20 000 spheres; a whole mill of 63 483 spheres took 95-195 ns).
 double seconds_per_particle_step(ModelKind kind);
 
 // The wall time of `model`'s run on one core at that typical cost [s].
