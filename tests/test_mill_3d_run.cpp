@@ -124,6 +124,8 @@ TEST(Mill3dRun, WritesTheEndWallsColumnAndAnUnscaledPower) {
   const std::string summary = read_text(dir / "summary.json");
   EXPECT_NE(summary.find("\"model\" : \"mill_3d\""), std::string::npos) << summary;
   EXPECT_EQ(json_number(summary, "mass_scale"), 1.0);
+  // The modelling choices state the spheres' inertia, not the 2D default the scene resolves to.
+  EXPECT_NE(summary.find("\"inertia\" : \"sphere: 2 m r^2 / 5\""), std::string::npos) << summary;
   const double kw = json_number(summary, "power_kw");
   const double ci = json_number(summary, "power_kw_ci95");
   const double torque_kw = json_number(summary, "power_torque_kw");

@@ -101,8 +101,9 @@ toml::table modelling_table(const SceneSpec& scene, ModelKind kind) {
 
 } // namespace
 
-toml::table summary_table(const SceneSpec& scene, const MillModel& model, const PowerFigures& power,
-                          const RunTiming& timing) {
+toml::table summary_table(const SceneSpec& requested, const MillModel& model,
+                          const PowerFigures& power, const RunTiming& timing) {
+  const SceneSpec scene = as_modelled(requested);
   const double kw = mill_kw_per_slice_w(model.mass_scale);
   toml::table by_class, by_mode;
   for (int c = 0; c < model_pair_classes(model.kind); ++c)

@@ -248,13 +248,6 @@ double run_ball_count(const SceneSpec& scene, double mill_area) {
   return std::accumulate(counts.begin(), counts.end(), 0.0);
 }
 
-// The scene as the model runs it: a 3D model's balls are spheres, whatever charge.inertia says.
-SceneSpec as_modelled(const SceneSpec& requested) {
-  SceneSpec scene = requested;
-  if (is_3d(scene.model)) scene.charge.inertia = Inertia::sphere;
-  return scene;
-}
-
 TimeStepAdvice time_step_advice(const SceneSpec& scene, const MillContacts& contacts) {
   double d_min = scene.charge.sizes.front().diameter;
   for (const auto& s : scene.charge.sizes)
@@ -308,6 +301,12 @@ MillContacts prepare_contacts(const SceneSpec& scene) {
   }
   c.time_steps = time_step_advice(scene, c);
   return c;
+}
+
+SceneSpec as_modelled(const SceneSpec& requested) {
+  SceneSpec scene = requested;
+  if (is_3d(scene.model)) scene.charge.inertia = Inertia::sphere;
+  return scene;
 }
 
 MillModel build_mill(const SceneSpec& requested) {
