@@ -8,6 +8,8 @@
 // from where it stands (a whole mill of tens of thousands of spheres takes an hour to settle):
 //   MILLSIM_BENCH_SCENE=examples/validation/mill_2040.toml MILLSIM_BENCH_SET=model.kind=mill_3d
 //   MILLSIM_BENCH_CHECKPOINT=run/checkpoint.bin millsim_bench_3d --benchmark_filter=Checkpoint
+// With the same variables, BM_Mill3dBallOrder steps that state with the balls in three orders
+// in memory, to show what sorting them in space would gain.
 #include "core3d/engine_3d.hpp"
 #include "observe/vtk_series.hpp"
 #include "run/checkpoint.hpp"
@@ -20,9 +22,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <numeric>
 #include <sstream>
 
 namespace {
@@ -55,26 +60,35 @@ void BM_StandardSlab3d(benchmark::State& state) {
 }
 BENCHMARK(BM_StandardSlab3d)->Unit(benchmark::kMicrosecond)->MinTime(5.0);
 
-// The scene of MILLSIM_BENCH_SCENE with the comma-separated MILLSIM_BENCH_SET applied, its
-// engine restored from MILLSIM_BENCH_CHECKPOINT.
-std::unique_ptr<millsim::Engine3d> engine_from_checkpoint(const char* checkpoint) {
+// The scene of MILLSIM_BENCH_SCENE with the comma-separated MILLSIM_BENCH_SET applied.
+millsim::SceneSpec checkpoint_scene() {
   const char* scene_path = std::getenv("MILLSIM_BENCH_SCENE");
   if (!scene_path) throw std::runtime_error("MILLSIM_BENCH_SCENE names the checkpoint's scene");
+  const char* set_text = std::getenv("MILLSIM_BENCH_SET");
   std::vector<std::string> sets;
-  std::istringstream set_list(std::getenv("MILLSIM_BENCH_SET") ? std::getenv("MILLSIM_BENCH_SET")
-                                                               : "");
+  std::istringstream set_list(set_text ? set_text : "");
   for (std::string set; std::getline(set_list, set, ',');)
     sets.push_back(set);
-  const auto scene = millsim::load_scene(scene_path, sets);
+  return millsim::load_scene(scene_path, sets);
+}
+
+// The set-up of checkpoint_scene() and its engine restored from MILLSIM_BENCH_CHECKPOINT.
+struct RestoredRun {
+  millsim::Engine3dSetup setup;
+  std::unique_ptr<millsim::Engine3d> engine;
+};
+
+RestoredRun restore_checkpoint(const char* checkpoint) {
+  const auto scene = checkpoint_scene();
   const auto model = millsim::build_mill(scene);
-  auto engine = std::make_unique<millsim::Engine3d>(*model.setup_3d);
+  RestoredRun run{*model.setup_3d, std::make_unique<millsim::Engine3d>(*model.setup_3d)};
   millsim::RunState state;
   std::optional<millsim::BedPacking> bed;
   const std::string bytes =
       millsim::read_input_file(checkpoint, "MILLSIM_BENCH_CHECKPOINT", "checkpoint",
                                millsim::resource_limit(millsim::Resource::memory));
-  millsim::decode_checkpoint(bytes, millsim::scene_identity(scene), *engine, state, bed);
-  return engine;
+  millsim::decode_checkpoint(bytes, millsim::scene_identity(scene), *run.engine, state, bed);
+  return run;
 }
 
 void BM_Mill3dFromCheckpoint(benchmark::State& state) {
@@ -83,10 +97,83 @@ void BM_Mill3dFromCheckpoint(benchmark::State& state) {
     state.SkipWithError("MILLSIM_BENCH_CHECKPOINT names no checkpoint");
     return;
   }
-  static const std::unique_ptr<millsim::Engine3d> engine = engine_from_checkpoint(checkpoint);
-  step_and_count(state, *engine);
+  static const RestoredRun run = restore_checkpoint(checkpoint);
+  step_and_count(state, *run.engine);
 }
 BENCHMARK(BM_Mill3dFromCheckpoint)->Unit(benchmark::kMillisecond)->MinTime(10.0);
+
+// What the balls' order in memory costs: the checkpoint's state in a fresh engine, turned into
+// the mill frame with gravity turned alike (the same motion; the liner then stands at angle 0,
+// as a fresh engine's does; tangential histories start again), with the balls in the
+// checkpoint's order (argument 0: as placed, at random), sorted by their cells z, y, x (1) or
+// along a Morton curve of their cells (2).
+enum class BallOrder { as_placed = 0, cell_rows = 1, morton = 2 };
+
+std::vector<uint32_t> ball_order(const millsim::Balls3d& b, BallOrder order) {
+  const auto n = static_cast<size_t>(b.size());
+  std::vector<uint32_t> order_of(n);
+  std::iota(order_of.begin(), order_of.end(), 0u);
+  if (order == BallOrder::as_placed) return order_of;
+  const double cell = 2.0 * b.radius.maxCoeff();
+  const double lo_x = b.x.minCoeff(), lo_y = b.y.minCoeff(), lo_z = b.z.minCoeff();
+  std::vector<uint64_t> key(n);
+  for (size_t i = 0; i < n; ++i) {
+    const auto cx = static_cast<uint64_t>((b.x[static_cast<Eigen::Index>(i)] - lo_x) / cell);
+    const auto cy = static_cast<uint64_t>((b.y[static_cast<Eigen::Index>(i)] - lo_y) / cell);
+    const auto cz = static_cast<uint64_t>((b.z[static_cast<Eigen::Index>(i)] - lo_z) / cell);
+    if (order == BallOrder::cell_rows) {
+      key[i] = (cz << 40) | (cy << 20) | cx;
+    } else {
+      uint64_t k = 0;
+      for (int bit = 0; bit < 20; ++bit)
+        k |= ((cx >> bit) & 1u) << (3 * bit) | ((cy >> bit) & 1u) << (3 * bit + 1) |
+             ((cz >> bit) & 1u) << (3 * bit + 2);
+      key[i] = k;
+    }
+  }
+  std::stable_sort(order_of.begin(), order_of.end(),
+                   [&](uint32_t a, uint32_t c) { return key[a] < key[c]; });
+  return order_of;
+}
+
+std::unique_ptr<millsim::Engine3d> reordered_engine(const RestoredRun& run, BallOrder order) {
+  const millsim::Engine3d* saved = run.engine.get();
+  const millsim::Balls3d& b = saved->balls();
+  millsim::Engine3dSetup setup = run.setup;
+  const double c = std::cos(saved->mill_angle()), s = std::sin(saved->mill_angle());
+  // Lab to mill frame: turned by -angle about z.
+  auto turn = [&](double x, double y, double& ox, double& oy) {
+    ox = c * x + s * y, oy = -s * x + c * y;
+  };
+  turn(setup.gravity[0], setup.gravity[1], setup.gravity[0], setup.gravity[1]);
+  const std::vector<uint32_t> from = ball_order(b, order);
+  millsim::Balls3d& to = setup.balls;
+  const std::vector<uint8_t> material = setup.materials.ball;
+  for (size_t k = 0; k < from.size(); ++k) {
+    const auto d = static_cast<Eigen::Index>(k), o = static_cast<Eigen::Index>(from[k]);
+    turn(b.x[o], b.y[o], to.x[d], to.y[d]);
+    turn(b.vx[o], b.vy[o], to.vx[d], to.vy[d]);
+    turn(b.wx[o], b.wy[o], to.wx[d], to.wy[d]);
+    to.z[d] = b.z[o], to.vz[d] = b.vz[o], to.wz[d] = b.wz[o];
+    to.radius[d] = b.radius[o], to.mass[d] = b.mass[o], to.inertia[d] = b.inertia[o];
+    if (!setup.materials.ball.empty()) setup.materials.ball[k] = material[from[k]];
+  }
+  auto engine = std::make_unique<millsim::Engine3d>(setup);
+  engine->set_mill_speed(saved->mill_speed());
+  return engine;
+}
+
+void BM_Mill3dBallOrder(benchmark::State& state) {
+  const char* checkpoint = std::getenv("MILLSIM_BENCH_CHECKPOINT");
+  if (!checkpoint) {
+    state.SkipWithError("MILLSIM_BENCH_CHECKPOINT names no checkpoint");
+    return;
+  }
+  static const RestoredRun run = restore_checkpoint(checkpoint); // once for the three orders
+  const auto engine = reordered_engine(run, static_cast<BallOrder>(state.range(0)));
+  step_and_count(state, *engine);
+}
+BENCHMARK(BM_Mill3dBallOrder)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(10.0);
 
 // Each iteration is a step one frame interval after the last: VtkSeries writes a frame (the
 // spheres as placed: a frame's size and cost depend on their count, not where they are).
