@@ -77,11 +77,11 @@ inline double mill_kw_per_slice_w(double mass_scale) { return mass_scale / 1000.
 // charge does not fit.
 MillModel build_mill(const SceneSpec& scene);
 
+// The same with the scene's contacts already prepared (prepare_contacts of this scene).
+MillModel build_mill(const SceneSpec& scene, MillContacts contacts);
+
 // The scene as the model runs it: a 3D model's balls are spheres, whatever charge.inertia says
 // (build_mill() and the summary's modelling choices read this).
 SceneSpec as_modelled(const SceneSpec& requested);
-
-// The same with the scene's contacts already prepared (prepare_contacts of this scene).
-MillModel build_mill(const SceneSpec& scene, MillContacts contacts);
 
 } // namespace millsim
