@@ -91,12 +91,16 @@ RestoredRun restore_checkpoint(const char* checkpoint) {
   return run;
 }
 
-void BM_Mill3dFromCheckpoint(benchmark::State& state) {
+// MILLSIM_BENCH_CHECKPOINT, or null with the benchmark skipped when it is unset.
+const char* named_checkpoint(benchmark::State& state) {
   const char* checkpoint = std::getenv("MILLSIM_BENCH_CHECKPOINT");
-  if (!checkpoint) {
-    state.SkipWithError("MILLSIM_BENCH_CHECKPOINT names no checkpoint");
-    return;
-  }
+  if (!checkpoint) state.SkipWithError("MILLSIM_BENCH_CHECKPOINT names no checkpoint");
+  return checkpoint;
+}
+
+void BM_Mill3dFromCheckpoint(benchmark::State& state) {
+  const char* checkpoint = named_checkpoint(state);
+  if (!checkpoint) return;
   static const RestoredRun run = restore_checkpoint(checkpoint);
   step_and_count(state, *run.engine);
 }
@@ -164,11 +168,8 @@ std::unique_ptr<millsim::Engine3d> reordered_engine(const RestoredRun& run, Ball
 }
 
 void BM_Mill3dBallOrder(benchmark::State& state) {
-  const char* checkpoint = std::getenv("MILLSIM_BENCH_CHECKPOINT");
-  if (!checkpoint) {
-    state.SkipWithError("MILLSIM_BENCH_CHECKPOINT names no checkpoint");
-    return;
-  }
+  const char* checkpoint = named_checkpoint(state);
+  if (!checkpoint) return;
   static const RestoredRun run = restore_checkpoint(checkpoint); // once for the three orders
   const auto engine = reordered_engine(run, static_cast<BallOrder>(state.range(0)));
   step_and_count(state, *engine);
