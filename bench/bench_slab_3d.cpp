@@ -8,8 +8,8 @@
 // from where it stands (a whole mill of tens of thousands of spheres takes an hour to settle):
 //   MILLSIM_BENCH_SCENE=examples/validation/mill_2040.toml MILLSIM_BENCH_SET=model.kind=mill_3d
 //   MILLSIM_BENCH_CHECKPOINT=run/checkpoint.bin millsim_bench_3d --benchmark_filter=Checkpoint
-// With the same variables, BM_Mill3dBallOrder steps that state with the balls in three orders
-// in memory, to show what sorting them in space would gain.
+// With the same variables, BM_Mill3dBallOrder steps that state with the balls in four orders
+// in memory, to show what sorting them in space gains.
 #include "core3d/engine_3d.hpp"
 #include "observe/vtk_series.hpp"
 #include "run/checkpoint.hpp"
@@ -108,16 +108,22 @@ BENCHMARK(BM_Mill3dFromCheckpoint)->Unit(benchmark::kMillisecond)->MinTime(10.0)
 
 // What the balls' order in memory costs: the checkpoint's state in a fresh engine, turned into
 // the mill frame with gravity turned alike (the same motion; the liner then stands at angle 0,
-// as a fresh engine's does; tangential histories start again), with the balls in the
-// checkpoint's order (argument 0: as placed, at random), sorted by their cells z, y, x (1) or
-// along a Morton curve of their cells (2).
-enum class BallOrder { as_placed = 0, cell_rows = 1, morton = 2 };
+// as a fresh engine's does; tangential histories start again), with the balls in the set-up's
+// order (argument 0: as placed, at random), sorted by their cells z, y, x (1) or along a Morton
+// curve of their cells (2), all three kept so; or as placed and renumbered by the engine as a
+// run does it (3: Engine3dSetup::sort_every_rebuilds as the scene's set-up has it).
+enum class BallOrder { as_placed = 0, cell_rows = 1, morton = 2, renumbered = 3 };
 
-std::vector<uint32_t> ball_order(const millsim::Balls3d& b, BallOrder order) {
+std::vector<uint32_t> ball_order(const millsim::Engine3d& engine, BallOrder order) {
+  const millsim::Balls3d& b = engine.balls();
   const auto n = static_cast<size_t>(b.size());
   std::vector<uint32_t> order_of(n);
+  if (order == BallOrder::as_placed || order == BallOrder::renumbered) {
+    for (size_t s = 0; s < n; ++s) // the ball of the set-up's slot k, wherever it is now
+      order_of[engine.ball_ids()[s]] = static_cast<uint32_t>(s);
+    return order_of;
+  }
   std::iota(order_of.begin(), order_of.end(), 0u);
-  if (order == BallOrder::as_placed) return order_of;
   const double cell = 2.0 * b.radius.maxCoeff();
   const double lo_x = b.x.minCoeff(), lo_y = b.y.minCoeff(), lo_z = b.z.minCoeff();
   std::vector<uint64_t> key(n);
@@ -144,15 +150,15 @@ std::unique_ptr<millsim::Engine3d> reordered_engine(const RestoredRun& run, Ball
   const millsim::Engine3d* saved = run.engine.get();
   const millsim::Balls3d& b = saved->balls();
   millsim::Engine3dSetup setup = run.setup;
+  if (order != BallOrder::renumbered) setup.sort_every_rebuilds = 0;
   const double c = std::cos(saved->mill_angle()), s = std::sin(saved->mill_angle());
   // Lab to mill frame: turned by -angle about z.
   auto turn = [&](double x, double y, double& ox, double& oy) {
     ox = c * x + s * y, oy = -s * x + c * y;
   };
   turn(setup.gravity[0], setup.gravity[1], setup.gravity[0], setup.gravity[1]);
-  const std::vector<uint32_t> from = ball_order(b, order);
+  const std::vector<uint32_t> from = ball_order(*saved, order);
   millsim::Balls3d& to = setup.balls;
-  const std::vector<uint8_t> material = setup.materials.ball;
   for (size_t k = 0; k < from.size(); ++k) {
     const auto d = static_cast<Eigen::Index>(k), o = static_cast<Eigen::Index>(from[k]);
     turn(b.x[o], b.y[o], to.x[d], to.y[d]);
@@ -160,7 +166,9 @@ std::unique_ptr<millsim::Engine3d> reordered_engine(const RestoredRun& run, Ball
     turn(b.wx[o], b.wy[o], to.wx[d], to.wy[d]);
     to.z[d] = b.z[o], to.vz[d] = b.vz[o], to.wz[d] = b.wz[o];
     to.radius[d] = b.radius[o], to.mass[d] = b.mass[o], to.inertia[d] = b.inertia[o];
-    if (!setup.materials.ball.empty()) setup.materials.ball[k] = material[from[k]];
+    // The set-up's materials are in set-up order: the ball's own, by its number.
+    if (!setup.materials.ball.empty())
+      setup.materials.ball[k] = run.setup.materials.ball[saved->ball_ids()[from[k]]];
   }
   auto engine = std::make_unique<millsim::Engine3d>(setup);
   engine->set_mill_speed(saved->mill_speed());
@@ -170,11 +178,17 @@ std::unique_ptr<millsim::Engine3d> reordered_engine(const RestoredRun& run, Ball
 void BM_Mill3dBallOrder(benchmark::State& state) {
   const char* checkpoint = named_checkpoint(state);
   if (!checkpoint) return;
-  static const RestoredRun run = restore_checkpoint(checkpoint); // once for the three orders
+  static const RestoredRun run = restore_checkpoint(checkpoint); // once for the four orders
   const auto engine = reordered_engine(run, static_cast<BallOrder>(state.range(0)));
   step_and_count(state, *engine);
 }
-BENCHMARK(BM_Mill3dBallOrder)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(10.0);
+BENCHMARK(BM_Mill3dBallOrder)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(10.0);
 
 // Each iteration is a step one frame interval after the last: VtkSeries writes a frame (the
 // spheres as placed: a frame's size and cost depend on their count, not where they are).
@@ -200,6 +214,7 @@ void BM_StandardMill3dVtkFrame(benchmark::State& state) {
                                         engine.period(),
                                         engine.length(),
                                         engine.balls(),
+                                        engine.ball_ids(),
                                         {},
                                         none,
                                         {},

@@ -67,6 +67,7 @@ millsim_room(core3d
   SOURCES src/core3d/periodic_grid.cpp src/core3d/engine_3d.cpp src/core3d/charge_3d.cpp
           src/core3d/energy_watch_3d.cpp src/core3d/engine_3d_checkpoint.cpp
           src/core3d/engine_3d_end_walls.cpp
+          src/core3d/engine_3d_renumber.cpp
   ROOMS core plugins
   PUBLIC Eigen3::Eigen)
 

@@ -60,6 +60,7 @@ add_executable(millsim_tests
   test_mill_3d_run.cpp
   test_slab_run.cpp
   test_slab_checkpoint.cpp
+  test_engine_3d_renumber.cpp
   test_slab_vtk.cpp
   test_mill_vtk.cpp
   test_slab_pictures.cpp

@@ -97,8 +97,21 @@ template <class Observer> void feed_3d(Observer& o, HandBuilt& h, int steps) {
   Balls3d balls(3);
   for (int k = 1; k <= steps; ++k) {
     h.fill(k);
-    o.observe(StepContacts3d{static_cast<uint64_t>(k), k * dt, dt, HandBuilt::angle, 0.0, 0.05, 0.0,
-                             balls, h.pairs, h.pair_3d, h.walls_3d, h.wall_3d, h.ends, h.end_3d});
+    o.observe(StepContacts3d{static_cast<uint64_t>(k),
+                             k * dt,
+                             dt,
+                             HandBuilt::angle,
+                             0.0,
+                             0.05,
+                             0.0,
+                             balls,
+                             {},
+                             h.pairs,
+                             h.pair_3d,
+                             h.walls_3d,
+                             h.wall_3d,
+                             h.ends,
+                             h.end_3d});
   }
 }
 
@@ -220,6 +233,7 @@ TEST(Observers3d, EndWallContactsLandInTheirSectorOfTheTurningFrame) {
                                 0.07,
                                 balls,
                                 {},
+                                {},
                                 none,
                                 {},
                                 none,
@@ -294,8 +308,8 @@ TEST(Observers3d, ChargeProfileOfACubicLatticeIsPiOverSix) {
   const ContactBatch3dBuffer none;
   for (const auto& [period, length] : {std::pair{axial, 0.0}, std::pair{axial + 0.04, axial}}) {
     observe::ChargeProfile profile(0.1, a / 20, 1.0, 0);
-    profile.observe(
-        StepContacts3d{1, dt, dt, 0.0, 0.0, period, length, balls, {}, none, {}, none, {}, none});
+    profile.observe(StepContacts3d{
+        1, dt, dt, 0.0, 0.0, period, length, balls, {}, {}, none, {}, none, {}, none});
     ASSERT_EQ(profile.samples(), 1);
     const observe::OccupancyGrid g = profile.occupancy();
     double inside = 0.0, outside = 0.0, sum = 0.0;

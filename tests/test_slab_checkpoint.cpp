@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace millsim::test {
 namespace {
@@ -35,7 +36,8 @@ bool same_state(const Balls3d& a, const Balls3d& b) {
 }
 
 // Saved mid-run (turning, contacts and histories in flight) and restored into a fresh
-// engine of the same set-up: both then take the same steps to the same bits.
+// engine of the same set-up: both then take the same steps to the same bits, renumbering
+// the balls alike.
 void restored_engine_steps_on_bit_for_bit(const std::string& scene) {
   const MillModel model = build_mill(load_scene(scene, {}));
   Engine3d a(*model.setup_3d);
@@ -57,6 +59,7 @@ void restored_engine_steps_on_bit_for_bit(const std::string& scene) {
   }
   BinaryWriter out;
   a.save(out);
+  const std::vector<uint32_t> ids_at_save = a.ball_ids();
   Engine3d b(*model.setup_3d);
   BinaryReader in(out.bytes());
   b.restore(in);
@@ -66,6 +69,10 @@ void restored_engine_steps_on_bit_for_bit(const std::string& scene) {
     b.step();
   }
   EXPECT_EQ(a.steps(), b.steps());
+  // The balls were renumbered after the checkpoint (Engine3dSetup::sort_every_rebuilds), the
+  // restored engine's as the saved one's.
+  EXPECT_NE(a.ball_ids(), ids_at_save);
+  EXPECT_EQ(a.ball_ids(), b.ball_ids());
   EXPECT_TRUE(same_state(a.balls(), b.balls()));
   EXPECT_EQ(a.ledger().dissipated_total(), b.ledger().dissipated_total());
   EXPECT_EQ(a.ledger().liner_work, b.ledger().liner_work);

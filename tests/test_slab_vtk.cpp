@@ -33,7 +33,7 @@ TEST(SlabVtk, SpheresRoundTripInThreeDimensions) {
   b.wy << -1.0, 2.0, 4.0;
   b.wz << 7.0, -8.0, 9.0;
   b.radius << 0.005, 0.00635, 0.0095;
-  const std::string vtp = observe::balls_vtp(b, period);
+  const std::string vtp = observe::balls_vtp(b, {}, period);
   EXPECT_NE(vtp.find("<Piece NumberOfPoints=\"3\" NumberOfVerts=\"3\">"), std::string::npos);
   const std::vector<double> points = data_array(vtp, "<Points>");
   const std::vector<double> radius = data_array(vtp, "Name=\"radius\"");

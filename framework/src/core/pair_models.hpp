@@ -43,6 +43,10 @@ public:
   // More than one model: the batch's contacts must be sorted out (evaluate()).
   bool several() const { return models_.size() > 1; }
   uint8_t model_of(size_t row, size_t column) const { return cell_[row * columns_ + column]; }
+  // The model of a cell; `single` for a table of one model that the engine evaluates itself.
+  const ContactModel& model(size_t row, size_t column, const ContactModel& single) const {
+    return models_.empty() ? single : *models_[model_of(row, column)];
+  }
 
 protected:
   std::vector<std::shared_ptr<const ContactModel>> models_; // distinct

@@ -43,6 +43,7 @@ struct StepContacts3d {
   double period;     // the slab's thickness along z [m]
   double length;     // the mill's length between its end walls [m]; 0 for a slab
   const Balls3d& balls;
+  std::span<const uint32_t> ball_ids; // the set-up's index of each ball (Engine3d::ball_ids())
   std::span<const BallPair> pairs;
   const ContactBatch3dBuffer& pair_batch;
   std::span<const WallContact3d> walls;
@@ -55,6 +56,10 @@ class ContactObserver3d {
 public:
   virtual ~ContactObserver3d() = default;
   virtual void observe(const StepContacts3d& step) = 0;
+  // Called when the engine renumbers its balls (Engine3dSetup::sort_every_rebuilds), before the
+  // step whose contacts carry the new numbers: the ball in slot s moves to slot new_slot[s].
+  // An observer that follows a ball or a contact from step to step renumbers what it keeps.
+  virtual void renumbered(std::span<const uint32_t> /*new_slot*/) {}
 };
 
 } // namespace millsim

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -52,10 +53,11 @@ double axial_period(const Engine3dSetup& s, const Balls3d& balls) {
 Engine3d::Engine3d(Engine3dSetup setup)
     : balls_(std::move(setup.balls)), liner_(make_liner(setup.liner, balls_)),
       ball_ball_(std::move(setup.ball_ball)), ball_liner_(std::move(setup.ball_liner)),
-      dt_(setup.time_step), gravity_(setup.gravity), period_(axial_period(setup, balls_)),
-      inverse_period_(1.0 / period_), length_(std::max(setup.length, 0.0)),
-      escape_radius_(1.5 * grid_extent(setup)), skin_(verlet_skin(balls_)),
-      inflated_radius_(balls_.radius + 0.5 * skin_),
+      ball_ids_(static_cast<size_t>(balls_.size())),
+      sort_every_rebuilds_(std::max(setup.sort_every_rebuilds, 0)), dt_(setup.time_step),
+      gravity_(setup.gravity), period_(axial_period(setup, balls_)), inverse_period_(1.0 / period_),
+      length_(std::max(setup.length, 0.0)), escape_radius_(1.5 * grid_extent(setup)),
+      skin_(verlet_skin(balls_)), inflated_radius_(balls_.radius + 0.5 * skin_),
       grid_(grid_extent(setup), period_ > 0.0 ? period_ : 1.0,
             balls_.size() ? 2.0 * inflated_radius_.maxCoeff() : 1.0) {
   check_law(ball_ball_, "ball-ball");
@@ -77,6 +79,7 @@ Engine3d::Engine3d(Engine3dSetup setup)
   pair_batch_.history_width = ball_ball_->history_width_3d();
   if (ball_liner_) wall_batch_.history_width = ball_liner_->history_width_3d();
   end_batch_.history_width = wall_batch_.history_width;
+  std::iota(ball_ids_.begin(), ball_ids_.end(), 0u);
   inverse_mass_ = balls_.mass.inverse();
   inverse_inertia_ = balls_.inertia.inverse();
   fx_ = fy_ = fz_ = tx_ = ty_ = tz_ = Eigen::ArrayXd::Zero(balls_.size());
@@ -144,8 +147,8 @@ void Engine3d::step() {
 
 void Engine3d::notify_observer() const {
   observer_->observe({steps_, time_, dt_, mill_angle_, mill_omega_, period_, length_, balls_,
-                      previous_pairs_, pair_batch_, previous_walls_, wall_batch_, previous_ends_,
-                      end_batch_});
+                      ball_ids_, previous_pairs_, pair_batch_, previous_walls_, wall_batch_,
+                      previous_ends_, end_batch_});
 }
 
 void Engine3d::compute_forces(double elapsed) {
@@ -173,6 +176,10 @@ void Engine3d::build_neighbours() {
   // stays a plain difference; contacts use the minimum image and do not care. Between end
   // walls nothing wraps: the walls see z as it is.
   if (length_ == 0.0) b.z -= period_ * (b.z * inverse_period_).floor();
+  if (sort_every_rebuilds_ > 0 &&
+      neighbour_rebuilds_ % static_cast<uint64_t>(sort_every_rebuilds_) == 0)
+    sort_balls();
+  ++neighbour_rebuilds_;
   grid_.overlapping_pairs(b.x.data(), b.y.data(), b.z.data(), inflated_radius_.data(),
                           static_cast<size_t>(b.size()), neighbours_);
   x_at_build_ = b.x;

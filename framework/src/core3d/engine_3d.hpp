@@ -40,6 +40,11 @@ struct Engine3dSetup {
   // model "mill_3d"); 0: a periodic slab of thickness `period`, which is then ignored.
   double length = 0.0;
   double domain_half_extent = 0.0; // [m] broad-phase grid in (x, y); 0: the liner's outer radius
+  // Every this many rebuilds of the neighbour list (the first included) the engine renumbers
+  // the balls in the grid's cell order (engine_3d_renumber.cpp), so that the balls a contact
+  // pass reads one after the other lie near each other in memory; 0: never, the balls keep
+  // the set-up's order. The physics is the same; the sums' order, and so the last bits, not.
+  int sort_every_rebuilds = 0;
 };
 
 // An end wall as a contact's `other` below: -1 for the wall at z = 0, -2 at z = length.
@@ -98,8 +103,12 @@ public:
   // about the axis, integrated [J]; part of ledger().liner_work.
   double end_wall_work() const { return end_wall_work_; }
   const std::array<double, 3>& gravity() const { return gravity_; }
+  // The balls in the engine's order: the set-up's, or after a renumbering (sort_every_rebuilds)
+  // the cell order; ball_ids()[k] is the set-up's index of the ball in slot k.
   Balls3d& balls() { return balls_; }
   const Balls3d& balls() const { return balls_; }
+  const std::vector<uint32_t>& ball_ids() const { return ball_ids_; }
+  uint64_t neighbour_rebuilds() const { return neighbour_rebuilds_; }
   const EnergyLedger& ledger() const { return ledger_; }
   const Liner* liner() const { return liner_ ? &*liner_ : nullptr; }
   int grid_cells_along_z() const { return grid_.cells_along_z(); }
@@ -127,6 +136,12 @@ private:
   void compute_forces(double elapsed);
   bool neighbours_stale() const;
   void build_neighbours();
+  // The balls into new slots: the ball in slot from[k] moves to slot k (engine_3d_renumber.cpp).
+  // sort_balls() renumbers them in cell order, with the last step's contacts and histories
+  // that the next step carries on, and tells the observer; renumber_ball_constants() moves
+  // what a ball keeps from the set-up (size, mass, material, id) only.
+  void sort_balls();
+  void renumber_ball_constants(const std::vector<uint32_t>& from);
   // What each listed pair keeps while the list lasts (from the list and the positions it was
   // built at; also after restore()).
   void derive_neighbour_constants();
@@ -167,6 +182,7 @@ private:
   void fill_end_wall_contact(size_t c, uint32_t i, int wall, double overlap);
   void apply_end_wall_forces(double elapsed);
   void kick(double half_dt, bool drift);
+  void restore_ball_order(const std::vector<uint32_t>& saved_ids);
   void check_restored() const;
 
   Balls3d balls_;
@@ -176,6 +192,10 @@ private:
   std::shared_ptr<const ContactModel> ball_ball_;
   std::shared_ptr<const ContactModel> ball_liner_;
   std::vector<uint8_t> ball_material_;
+  std::vector<uint32_t> ball_ids_; // the set-up's index of the ball in each slot
+  int sort_every_rebuilds_;
+  uint64_t neighbour_rebuilds_ = 0;
+  std::vector<uint32_t> cell_order_; // scratch of sort_balls()
   PairModels<ContactBatch3dBuffer> ball_ball_models_, ball_liner_models_;
   double dt_;
   std::array<double, 3> gravity_;

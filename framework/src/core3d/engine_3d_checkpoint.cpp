@@ -6,7 +6,9 @@
 // holds none of it, so its format does not depend on the end walls.
 #include "core3d/engine_3d.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -33,6 +35,8 @@ void Engine3d::save(BinaryWriter& out) const {
   for (const auto* a : {&b.x, &b.y, &b.z, &b.vx, &b.vy, &b.vz, &b.wx, &b.wy, &b.wz, &fx_, &fy_,
                         &fz_, &tx_, &ty_, &tz_, &x_at_build_, &y_at_build_, &z_at_build_})
     out.put_array(*a);
+  out.put_vector(ball_ids_);
+  out.put(neighbour_rebuilds_);
   out.put(mill_omega_);
   out.put(mill_angle_);
   out.put(time_);
@@ -67,6 +71,8 @@ void Engine3d::restore(BinaryReader& in) {
       throw std::runtime_error("the checkpoint holds a different number of balls");
     *a = std::move(v);
   }
+  restore_ball_order(in.get_vector<uint32_t>());
+  neighbour_rebuilds_ = in.get<uint64_t>();
   mill_omega_ = in.get<double>();
   mill_angle_ = in.get<double>();
   time_ = in.get<double>();
@@ -93,6 +99,27 @@ void Engine3d::restore(BinaryReader& in) {
   check_restored();
   derive_neighbour_constants();
   wall_list_valid_ = false; // rebuilt at the next step from the restored positions
+}
+
+// The saved balls' slots: the state read above is in the saved order, what the balls keep from
+// the set-up follows them there.
+void Engine3d::restore_ball_order(const std::vector<uint32_t>& saved_ids) {
+  const size_t n = ball_ids_.size();
+  std::vector<uint32_t> slot_of_id(n, UINT32_MAX);
+  for (size_t k = 0; k < n; ++k)
+    slot_of_id[ball_ids_[k]] = static_cast<uint32_t>(k);
+  std::vector<uint32_t> from(n, UINT32_MAX);
+  std::vector<bool> seen(n, false);
+  if (saved_ids.size() == n)
+    for (size_t k = 0; k < n; ++k) {
+      const uint32_t id = saved_ids[k];
+      if (id >= n || seen[id]) break;
+      seen[id] = true;
+      from[k] = slot_of_id[id];
+    }
+  if (std::find(from.begin(), from.end(), UINT32_MAX) != from.end())
+    throw std::runtime_error("the checkpoint's ball numbers are not those of this scene's balls");
+  renumber_ball_constants(from);
 }
 
 // Plausibility: sizes that fit the laws, indices in range, numbers finite, time and step

@@ -85,8 +85,7 @@ void PeriodicGrid::gather_by_cell(const double* x, const double* y, const double
 // Each pair is tested once, from the ball that comes first in cell order's half of the
 // stencil: the tests see x[i] - x[j] or its exact negation (and the minimum image of either),
 // so they find the same pairs as a test of every i < j.
-void PeriodicGrid::overlapping_pairs(const double* x, const double* y, const double* z,
-                                     const double* radius, size_t n, std::vector<BallPair>& out) {
+void PeriodicGrid::sort_into_cells(const double* x, const double* y, const double* z, size_t n) {
   const auto layer = static_cast<uint32_t>(cells_per_side_ * cells_per_side_);
   const size_t cells = static_cast<size_t>(layer) * cells_z_;
   cell_of_ball_.resize(n);
@@ -94,6 +93,17 @@ void PeriodicGrid::overlapping_pairs(const double* x, const double* y, const dou
     cell_of_ball_[b] = static_cast<uint32_t>(cell_z(z[b])) * layer +
                        static_cast<uint32_t>(cell_xy(y[b]) * cells_per_side_ + cell_xy(x[b]));
   sort_by_cell(cell_of_ball_, cells, cell_start_, balls_by_cell_);
+}
+
+void PeriodicGrid::cell_order(const double* x, const double* y, const double* z, size_t n,
+                              std::vector<uint32_t>& order) {
+  sort_into_cells(x, y, z, n);
+  order = balls_by_cell_;
+}
+
+void PeriodicGrid::overlapping_pairs(const double* x, const double* y, const double* z,
+                                     const double* radius, size_t n, std::vector<BallPair>& out) {
+  sort_into_cells(x, y, z, n);
   gather_by_cell(x, y, z, radius);
   found_.clear();
   uint32_t cell = 0;

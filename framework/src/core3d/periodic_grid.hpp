@@ -32,6 +32,11 @@ public:
   void overlapping_pairs(const double* x, const double* y, const double* z, const double* radius,
                          size_t n, std::vector<BallPair>& out);
 
+  // The balls in cell order, the order in which overlapping_pairs() scans them: by cell in
+  // (z, y, x) rows, and within a cell in ball order. order[k] is the ball at position k.
+  void cell_order(const double* x, const double* y, const double* z, size_t n,
+                  std::vector<uint32_t>& order);
+
   int cells_along_z() const { return cells_z_; }
 
   // Cells per reach: a stencil of 5 x 5 x 5 cells of half a reach searches 15.6 reach^3
@@ -41,6 +46,8 @@ public:
 private:
   int cell_xy(double v) const;
   int cell_z(double v) const;
+  // cell_of_ball_, cell_start_ and balls_by_cell_ for these positions.
+  void sort_into_cells(const double* x, const double* y, const double* z, size_t n);
   // The balls' coordinates and radii in cell order (balls_by_cell_), for the scans.
   void gather_by_cell(const double* x, const double* y, const double* z, const double* radius);
   // The pairs of the ball at position p of cell order with the balls after it in its own cell

@@ -118,6 +118,20 @@ void ImpactSpectra::observe(const StepContacts3d& step) {
   track(open_ends_, keys_, step.end_wall_batch, classes_, in_window);
 }
 
+void ImpactSpectra::renumbered(std::span<const uint32_t> new_slot) {
+  constexpr uint64_t low = 0xffffffffu;
+  const auto by_key = [](const Open& a, const Open& b) { return a.key < b.key; };
+  for (Open& c : open_pairs_) {
+    const uint64_t i = new_slot[c.key >> 32], j = new_slot[c.key & low];
+    c.key = std::min(i, j) << 32 | std::max(i, j);
+  }
+  for (auto* open : {&open_walls_, &open_ends_}) // (ball, liner feature or end wall)
+    for (Open& c : *open)
+      c.key = uint64_t{new_slot[c.key >> 32]} << 32 | (c.key & low);
+  for (auto* open : {&open_pairs_, &open_walls_, &open_ends_})
+    std::sort(open->begin(), open->end(), by_key);
+}
+
 SpectraResult ImpactSpectra::result() const {
   SpectraResult r = closed_;
   for (const auto* open : {&open_pairs_, &open_walls_, &open_ends_})

@@ -43,6 +43,8 @@ public:
   ImpactSpectra(uint64_t start_step, int bins_per_decade, int classes = pair_class_count);
   void observe(const StepContacts& step) override;
   void observe(const StepContacts3d& step) override;
+  // The open collisions follow their balls into their new slots.
+  void renumbered(std::span<const uint32_t> new_slot) override;
   // The spectra so far, counting open collisions as if they ended now.
   SpectraResult result() const;
 

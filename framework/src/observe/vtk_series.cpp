@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace millsim::observe {
 
@@ -148,7 +149,7 @@ std::string liner_vtp(const std::vector<millsim_primitive>& outline, double mill
   return s;
 }
 
-std::string balls_vtp(const Balls3d& b, double period) {
+std::string balls_vtp(const Balls3d& b, std::span<const uint32_t> ids, double period) {
   const auto n = static_cast<long>(b.size());
   std::string s = header();
   s += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\">\n", n, n);
@@ -169,6 +170,11 @@ std::string balls_vtp(const Balls3d& b, double period) {
        "NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (long k = 0; k < n; ++k)
     s += fmt::format("{:.9g} {:.9g} {:.9g}\n", b.wx[k], b.wy[k], b.wz[k]);
+  // The set-up's number of each ball: the engine may renumber them (and so reorder the points)
+  // from frame to frame.
+  s += "</DataArray>\n<DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n";
+  for (long k = 0; k < n; ++k)
+    s += fmt::format("{}\n", ids.empty() ? static_cast<uint32_t>(k) : ids[static_cast<size_t>(k)]);
   s += "</DataArray>\n</PointData>\n<Verts>\n"
        "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (long k = 0; k < n; ++k)
@@ -223,10 +229,10 @@ void VtkSeries::observe(const StepContacts3d& step) {
   const long frame = due(step.time, step.dt);
   if (frame < 0) return;
   if (step.length > 0.0) // a whole mill: not periodic, closed by its end walls
-    write_frame(frame, step.time, balls_vtp(step.balls, 0.0),
+    write_frame(frame, step.time, balls_vtp(step.balls, step.ball_ids, 0.0),
                 mill_liner_vtp(outline_, step.mill_angle, step.length, shell_radius_));
   else
-    write_frame(frame, step.time, balls_vtp(step.balls, step.period),
+    write_frame(frame, step.time, balls_vtp(step.balls, step.ball_ids, step.period),
                 liner_vtp(outline_, step.mill_angle, step.period));
 }
 

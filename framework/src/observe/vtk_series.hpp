@@ -11,6 +11,7 @@
 #include <millsim/plugin_api.h>
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,8 +27,9 @@ std::string liner_vtp(const std::vector<millsim_primitive>& outline, double mill
 
 // The spheres of a 3D step: points at (x, y, z) with z wrapped into [0, period) (period 0: as
 // they are, for a whole mill, which is not periodic), one vertex cell each, point data
-// radius [m], velocity [m/s] and angular_velocity [rad/s], all three components.
-std::string balls_vtp(const Balls3d& balls, double period);
+// radius [m], velocity [m/s] and angular_velocity [rad/s], all three components, and id, the
+// set-up's number of each ball (`ids`, Engine3d::ball_ids(); empty: the points' order).
+std::string balls_vtp(const Balls3d& balls, std::span<const uint32_t> ids, double period);
 // The liner outline turned by `mill_angle` [rad] into the lab frame and extruded from z = 0
 // to z = period [m]: the outline's points (arcs in pieces of at most 2 degrees) at both
 // faces, one quad per piece, cell data surface (1 shell, 2 lifter).

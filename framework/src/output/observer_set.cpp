@@ -92,6 +92,11 @@ void ObserverSet::observe(const StepContacts3d& step) {
     p->observe(step);
 }
 
+void ObserverSet::renumbered(std::span<const uint32_t> new_slot) {
+  for (ContactObserver3d* p : active_3d_)
+    p->renumbered(new_slot);
+}
+
 void ObserverSet::write_results() const {
   if (spectra_) {
     const SpectraResult r = spectra_->result();

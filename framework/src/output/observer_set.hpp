@@ -31,6 +31,7 @@ public:
   ObserverSet(const SceneSpec& scene, const MillModel& model, std::filesystem::path dir);
   void observe(const StepContacts& step) override;
   void observe(const StepContacts3d& step) override;
+  void renumbered(std::span<const uint32_t> new_slot) override;
 
   // Rewrites every result file (CSV, PNG) atomically with what is measured so far.
   void write_results() const;

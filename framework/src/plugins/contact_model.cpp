@@ -12,12 +12,12 @@ ContactModel::ContactModel(PluginHandle law, std::vector<double> values)
       prepared_(api_->prepared_size, 0.0), api_3d_(law_->contact_law_3d()) {
   if (api_3d_ != nullptr) {
     for (size_t h = 0; h < api_3d_->n_history; ++h) {
-      if (api_3d_->history[h].kind == MILLSIM_HISTORY_TANGENT_VECTOR) {
-        tangent_vector_offsets_.push_back(history_width_3d_);
-        history_width_3d_ += 3;
-      } else {
-        history_width_3d_ += 1;
-      }
+      const bool vector = api_3d_->history[h].kind == MILLSIM_HISTORY_TANGENT_VECTOR;
+      if (vector) tangent_vector_offsets_.push_back(history_width_3d_);
+      const size_t doubles = vector ? 3 : 1;
+      history_width_3d_ += doubles;
+      history_parity_3d_.insert(history_parity_3d_.end(), doubles,
+                                api_3d_->history[h].parity < 0 ? -1.0 : 1.0);
     }
   }
   if (values_.size() != api_->n_params) {
@@ -69,6 +69,11 @@ void ContactModel::evaluate_3d(millsim_contact_batch_3d& batch) const {
 void ContactModel::turn_history_3d(const double* normal, double* row) const {
   for (const size_t offset : tangent_vector_offsets_)
     turn_into_plane(normal, row + offset);
+}
+
+void ContactModel::swap_history_3d(double* row) const {
+  for (size_t k = 0; k < history_parity_3d_.size(); ++k)
+    row[k] *= history_parity_3d_[k];
 }
 
 void require_contact_law_3d(const Plugin& law) {

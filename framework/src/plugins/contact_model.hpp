@@ -37,6 +37,10 @@ public:
   // exactly along the normal (no direction in the plane is left to give it). Scalar slots are
   // left alone.
   void turn_history_3d(const double* normal, double* row) const;
+  // A row of 3D history as the same contact keeps it with its two balls i and j swapped: each
+  // double times its entry's declared parity (millsim_history_spec_3d::parity, which the
+  // conformance tests check).
+  void swap_history_3d(double* row) const;
 
   const std::vector<double>& values() const { return values_; }
 
@@ -48,6 +52,7 @@ private:
   const millsim_contact_law_3d_api* api_3d_;
   size_t history_width_3d_ = 0;
   std::vector<size_t> tangent_vector_offsets_; // first double of each tangent vector in a row
+  std::vector<double> history_parity_3d_;      // +1 or -1 for each double of a row
 };
 
 // Throws PluginError, saying why and what to do, unless the contact law `law` offers 3D

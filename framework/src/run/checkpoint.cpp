@@ -30,8 +30,9 @@ template <class E, class Other> void check_magic(const std::string& word) {
 }
 
 // 2: revolutions in parts; 3: a checksum at the end, the contents checked for plausibility;
-// 4: the energy ledger holds a fourth pair class (a 3D mill's end walls)
-constexpr uint32_t format_version = 4;
+// 4: the energy ledger holds a fourth pair class (a 3D mill's end walls); 5: the 3D engine's
+// ball numbers (Engine3d::ball_ids()) and neighbour-list rebuilds
+constexpr uint32_t format_version = 5;
 constexpr size_t checksum_size = sizeof(uint64_t);
 
 bool finite(const EnergyLedger& e) {

@@ -234,6 +234,11 @@ void build_slab(const SceneSpec& scene, const std::vector<int>& counts, double f
   s.gravity = {0.0, -standard_gravity, 0.0};
   s.period = scene.slab_thickness;
   if (mill) s.length = scene.mill_length;
+  // The spheres are placed at random; renumbered in cell order now and then, the balls of a
+  // contact lie near each other in memory. Between two renumberings, 10 rebuilds of the
+  // neighbour list, no ball moves more than 5 skins (2 radii of the smallest ball) and most
+  // far less; a renumbering costs less than one rebuild.
+  s.sort_every_rebuilds = 10;
   model.slice_mass = s.balls.mass.sum();
   model.mass_scale = mill ? 1.0 : scene.mill_length / scene.slab_thickness; // mill: no scaling
   model.mill_mass = model.slice_mass * model.mass_scale;
