@@ -627,8 +627,9 @@ std::string Engine3d::instability() const {
   const double z_min = b.z.minCoeff(&low), z_max = b.z.maxCoeff(&high);
   const Eigen::Index i = z_min < 0.0 ? low : high;
   if (z_min < 0.0 || z_max > length_)
-    why = "ball " + std::to_string(i + 1) + " left the mill through an end wall (z = " +
-          std::to_string(b.z[i]) + " m, the walls at 0 and " + std::to_string(length_) +
+    why = "ball " + std::to_string(ball_ids_[static_cast<size_t>(i)] + 1) + // the set-up's
+          " left the mill through an end wall (z = " + std::to_string(b.z[i]) +
+          " m, the walls at 0 and " + std::to_string(length_) +
           " m) at t = " + std::to_string(time_) + " s";
   return why;
 }
